@@ -1,0 +1,22 @@
+//! The one description of the motorcycle that both models are built from.
+//!
+//! [`Vehicle`] is an immutable, validated parameter set in the paper's
+//! notation (Bonci, Longhi, Scala, IEEE Access 2020; Sharp-style geometry),
+//! read from TOML. [`tire`] holds the tire laws as pure functions, generic
+//! over the scalar so that models can differentiate through them. Nothing
+//! here integrates or knows about dynamics.
+//!
+//! Axes follow the paper: x forward, y right, z down; SI units, angles in
+//! radians.
+
+pub mod error;
+pub mod inertia;
+pub mod scalar;
+pub mod spec;
+pub mod tire;
+mod validate;
+
+pub use error::VehicleError;
+pub use inertia::Inertia;
+pub use scalar::Scalar;
+pub use spec::*;

@@ -1,0 +1,294 @@
+//! The vehicle file format: one typed, validated parameter set.
+//!
+//! Field names follow the paper's notation (Sharp-style geometry, Fig. 1;
+//! tire coefficients of eqs. 18–25). The default machine lives in
+//! `fixtures/vehicles/paper_awd.toml`; its values are representative, not the
+//! paper's (its Tables 4–5 are missing from the seed).
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Inertia, VehicleError};
+
+/// A complete motorcycle: geometry, masses, inertias, wheels, drivetrain,
+/// steering damper, aerodynamics and tires.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    /// Free-text name of the machine.
+    pub name: String,
+    /// Where the numbers come from (e.g. "representative, not the paper's").
+    pub source: String,
+    /// Gravitational acceleration g [m/s²].
+    pub gravity: f64,
+    pub geometry: Geometry,
+    /// Rear frame: main frame, rider and rear wheel as one rigid body.
+    pub rear_frame: Frame,
+    /// Front frame: fork, handlebar and front wheel as one rigid body.
+    pub front_frame: Frame,
+    pub wheels: Axle<Wheel>,
+    pub flywheels: Axle<Flywheel>,
+    pub steering: Steering,
+    pub aero: Aero,
+    pub tires: Axle<TireParams>,
+    pub drive: Drive,
+}
+
+/// Sharp-style geometry in the paper's notation (Fig. 1, paper-notes).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Geometry {
+    /// Caster ε: steering axis from the vertical [rad].
+    pub caster: f64,
+    /// Trail t: front contact S behind the steering axis' ground point [m].
+    pub trail: f64,
+    /// b: rear contact P behind A (A = ground point below Gr) [m].
+    pub b: f64,
+    /// l: front contact S ahead of A [m].
+    pub l: f64,
+    /// h: height of the rear-frame mass centre Gr [m].
+    pub h: f64,
+    /// a: from A along X3 (normal to the steering axis) to the steering axis [m].
+    pub a: f64,
+    /// e: front-frame mass centre Gf ahead of the steering axis [m].
+    pub e: f64,
+    /// f: Gf along the steering axis, upwards from the foot of a [m].
+    pub f: f64,
+    /// Rr: rear wheel radius (to the tire crown centre line) [m].
+    pub rear_radius: f64,
+    /// Rf: front wheel radius [m].
+    pub front_radius: f64,
+    /// ρr: rear tire crown (cross-section) radius [m].
+    pub rear_crown_radius: f64,
+    /// ρf: front tire crown (cross-section) radius [m].
+    pub front_crown_radius: f64,
+}
+
+/// Mass and inertia of one frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Frame {
+    /// Mass [kg].
+    pub mass: f64,
+    /// Inertia tensor about the frame's mass centre in its body axes (rear:
+    /// parallel to Σ2; front: Σ4, z along the steering axis) [kg m²].
+    pub inertia: Inertia,
+}
+
+/// A pair of rear and front items.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axle<T> {
+    pub rear: T,
+    pub front: T,
+}
+
+impl<T> Axle<T> {
+    /// The item of one wheel.
+    pub fn get(&self, w: WheelId) -> &T {
+        match w {
+            WheelId::Rear => &self.rear,
+            WheelId::Front => &self.front,
+        }
+    }
+}
+
+/// Which wheel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WheelId {
+    Rear,
+    Front,
+}
+
+impl WheelId {
+    /// Both wheels, rear first.
+    pub const BOTH: [WheelId; 2] = [WheelId::Rear, WheelId::Front];
+}
+
+/// A wheel's own inertia. Its mass and rigid inertia are already part of
+/// its frame; these describe the spinning wheel.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wheel {
+    /// Wheel mass (for the multibody split; included in the frame mass) [kg].
+    pub mass: f64,
+    /// Spin (polar) inertia iry / ify about the axle [kg m²].
+    pub spin_inertia: f64,
+    /// Diametral inertia about a diameter through the wheel centre [kg m²].
+    pub diametral_inertia: f64,
+}
+
+/// An engine or motor flywheel geared to a wheel (eq. 42, Tfly).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Flywheel {
+    /// Spin inertia about its transverse axis [kg m²].
+    pub inertia: f64,
+    /// Flywheel speed over wheel speed relative to the frame; positive when it
+    /// spins with the wheel's sense [-].
+    pub ratio: f64,
+}
+
+/// Steering axis properties.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Steering {
+    /// Steering damper K [N m s/rad] (eq. 5).
+    pub damper: f64,
+}
+
+/// Aerodynamic drag (drag only, as in the paper's Sec. VII).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Aero {
+    /// Air density ρ [kg/m³].
+    pub air_density: f64,
+    /// Drag coefficient times frontal area Cd·A [m²].
+    pub drag_area: f64,
+    /// Centre of pressure ahead of the rear contact P [m].
+    pub cp_ahead_of_rear_contact: f64,
+    /// Centre of pressure height above the ground [m].
+    pub cp_height: f64,
+}
+
+/// Drivetrain: how the total drive torque is shared.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Drive {
+    /// Front share ξ of the total wheel drive torque: τwf = ξ τ, τwr = (1 − ξ) τ [-].
+    pub front_split: f64,
+}
+
+/// One tire property set in the paper's form (eqs. 18–25 and the residual
+/// aligning moment chosen in paper-notes).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TireParams {
+    /// Nominal load Zo [N] (eq. 19).
+    pub nominal_load: f64,
+    /// Longitudinal Magic Formula Bx [-] (eq. 20).
+    pub bx: f64,
+    /// Longitudinal shape factor Cx [-].
+    pub cx: f64,
+    /// Longitudinal peak Dx at Zo [N].
+    pub dx: f64,
+    /// Longitudinal curvature Ex [-].
+    pub ex: f64,
+    /// Lateral stiffness factor By [-] (eq. 21).
+    pub by: f64,
+    /// Lateral shape factor Cy [-].
+    pub cy: f64,
+    /// Lateral peak Dy at Zo [N].
+    pub dy: f64,
+    /// Lateral curvature Ey [-].
+    pub ey: f64,
+    /// Camber stiffness factor Bφ [1/rad].
+    pub b_phi: f64,
+    /// Camber shape factor Cφ [-].
+    pub c_phi: f64,
+    /// Camber curvature Eφ [-].
+    pub e_phi: f64,
+    /// Overturning coefficient qsx2 (camber) [1/rad] (eq. 22).
+    pub qsx2: f64,
+    /// Overturning coefficient qsx3 (lateral force) [-].
+    pub qsx3: f64,
+    /// Aligning coupling ssz2 (lateral force) [-] (eq. 23).
+    pub ssz2: f64,
+    /// Aligning coupling ssz3 (camber) [1/rad].
+    pub ssz3: f64,
+    /// Pneumatic trail peak Dt at Zo [m] (eq. 25).
+    pub dt: f64,
+    /// Pneumatic trail stiffness factor Bt [-].
+    pub bt: f64,
+    /// Pneumatic trail shape factor Ct [-].
+    pub ct: f64,
+    /// Pneumatic trail curvature Et [-].
+    pub et: f64,
+    /// Residual (camber twisting) aligning moment coefficient qdz8 [1/rad].
+    pub qdz8: f64,
+    /// Largest total theoretical slip σ the law is trusted for; beyond it a
+    /// run stops with a lost-tire status [-].
+    pub slip_limit: f64,
+}
+
+impl Vehicle {
+    /// Read, parse and validate a vehicle file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, VehicleError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| VehicleError::Io {
+            file: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_toml_str(&text, path)
+    }
+
+    /// Parse and validate TOML text; `file` names the source in errors.
+    pub fn from_toml_str(text: &str, file: &Path) -> Result<Self, VehicleError> {
+        let v: Vehicle = toml::from_str(text).map_err(|e| VehicleError::Parse {
+            file: file.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        v.validate(file)?;
+        Ok(v)
+    }
+
+    /// Check every rule; the first violation is returned.
+    pub fn validate(&self, file: &Path) -> Result<(), VehicleError> {
+        crate::validate::check(self, file)
+    }
+
+    /// Total mass Mr + Mf [kg].
+    pub fn total_mass(&self) -> f64 {
+        self.rear_frame.mass + self.front_frame.mass
+    }
+
+    /// Wheelbase w = b + l [m].
+    pub fn wheelbase(&self) -> f64 {
+        self.geometry.b + self.geometry.l
+    }
+
+    /// Wheel radius R of one wheel [m].
+    pub fn radius(&self, w: WheelId) -> f64 {
+        match w {
+            WheelId::Rear => self.geometry.rear_radius,
+            WheelId::Front => self.geometry.front_radius,
+        }
+    }
+
+    /// Fork offset d = Rf sin ε − t cos ε: the front wheel centre's distance
+    /// ahead of the steering axis, normal to it [m].
+    pub fn fork_offset(&self) -> f64 {
+        let g = &self.geometry;
+        g.front_radius * g.caster.sin() - g.trail * g.caster.cos()
+    }
+
+    /// Position of Gf with the machine upright and straight, relative to A:
+    /// (ahead [m], height [m]).
+    pub fn front_mass_centre_upright(&self) -> (f64, f64) {
+        let g = &self.geometry;
+        let (s, c) = g.caster.sin_cos();
+        ((g.a + g.e) * c - g.f * s, (g.a + g.e) * s + g.f * c)
+    }
+
+    /// Static vertical loads (rear, front) on flat ground [N]: the paper's
+    /// constant Zi.
+    pub fn static_loads(&self) -> Axle<f64> {
+        let (xf, _) = self.front_mass_centre_upright();
+        let g = &self.geometry;
+        let w = self.wheelbase();
+        let grav = self.gravity;
+        let front = grav * (self.rear_frame.mass * g.b + self.front_frame.mass * (g.b + xf)) / w;
+        Axle {
+            rear: grav * self.total_mass() - front,
+            front,
+        }
+    }
+
+    /// Height of the whole machine's mass centre above the ground, upright [m].
+    pub fn mass_centre_height(&self) -> f64 {
+        let (_, zf) = self.front_mass_centre_upright();
+        (self.rear_frame.mass * self.geometry.h + self.front_frame.mass * zf) / self.total_mass()
+    }
+}
