@@ -1,1 +1,25 @@
-//! placeholder
+//! The paper's 7-DOF Lagrangian model of an all-wheel-drive motorcycle.
+//!
+//! Generalized coordinates q = (X, Y, ψ, φ, δ, θr, θf): inertial position of
+//! A, yaw, roll, steer, rear and front wheel spin (paper Sec. III, with the
+//! inertial X, Y of paper-notes on eq. 1). Kinetic energy T (eqs. 32–43) and
+//! potential V are written once, generic over the scalar; the equations of
+//! motion M(q) q̈ = f(q, q̇, u) come from them by automatic differentiation.
+//!
+//! [`Model`] is immutable (built from a [`vehicle::Vehicle`]); [`State`] and
+//! [`Inputs`] are plain data.
+
+pub mod balance;
+pub mod coords;
+pub mod dynamics;
+pub mod energy;
+pub mod forces;
+pub mod integrate;
+pub mod kinematics;
+pub mod linearize;
+pub mod model;
+pub mod sim;
+pub mod trim;
+
+pub use coords::{Inputs, N_DOF, State};
+pub use model::{ForceModel, LoadModel, Model, Options};

@@ -1,0 +1,117 @@
+//! The immutable model: vehicle parameters plus modelling options.
+
+use serde::{Deserialize, Serialize};
+use vehicle::{Axle, Vehicle};
+
+use crate::coords::{N_DOF, State, THETA_F, THETA_R, X};
+
+/// How the tire forces and moments enter the equations of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ForceModel {
+    /// Exact virtual work of the forces and moments at the contact points.
+    #[default]
+    Exact,
+    /// The paper's eqs. (2)–(6) as printed (small steer), with its camber
+    /// φf* = φ + δ sin ε.
+    Paper,
+}
+
+/// How the vertical tire loads Zi are obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LoadModel {
+    /// Constant loads from the static mass distribution (the paper's assumption).
+    #[default]
+    Static,
+    /// Static loads plus quasi-static longitudinal transfer from the
+    /// longitudinal tire forces and the drag (pitch balance of the whole machine).
+    QuasiStaticTransfer,
+}
+
+/// Modelling options; the defaults are the exact model with the paper's loads.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Options {
+    pub forces: ForceModel,
+    pub loads: LoadModel,
+    /// Tire forces on (off: a free machine for conservation checks).
+    pub tires: bool,
+    /// Steering damper on.
+    pub damper: bool,
+    /// Aerodynamic drag on.
+    pub aero: bool,
+    /// Gravity on.
+    pub gravity: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            forces: ForceModel::Exact,
+            loads: LoadModel::Static,
+            tires: true,
+            damper: true,
+            aero: true,
+            gravity: true,
+        }
+    }
+}
+
+/// Parameters derived once from the vehicle, in the form the dynamics uses.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub(crate) vehicle: Vehicle,
+    pub(crate) options: Options,
+    /// Static loads Zr, Zf [N].
+    pub(crate) static_loads: Axle<f64>,
+    /// Front wheel centre in Σ4 relative to the steering-axis foot H = A + a X3:
+    /// (d along X4, z_c along Z4) [m].
+    pub(crate) front_wheel_offset: (f64, f64),
+}
+
+impl Model {
+    /// Build the model of a validated vehicle.
+    pub fn new(vehicle: &Vehicle, options: Options) -> Self {
+        let g = &vehicle.geometry;
+        let d = vehicle.fork_offset();
+        let (s, c) = g.caster.sin_cos();
+        // Upright, the wheel centre H + d X3 + z_c Z3 sits at height Rf.
+        let z_c = ((g.a + d) * s - g.front_radius) / c;
+        Self {
+            vehicle: vehicle.clone(),
+            options,
+            static_loads: vehicle.static_loads(),
+            front_wheel_offset: (d, z_c),
+        }
+    }
+
+    /// The vehicle the model was built from.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// The modelling options.
+    pub fn options(&self) -> &Options {
+        &self.options
+    }
+
+    /// The same vehicle with other options.
+    pub fn with_options(&self, options: Options) -> Self {
+        Self::new(&self.vehicle, options)
+    }
+
+    /// Straight, upright running at `speed` [m/s] along X with the wheels
+    /// rolling without slip.
+    pub fn straight_running(&self, speed: f64) -> State {
+        let mut qd = [0.0; N_DOF];
+        qd[X] = speed;
+        qd[THETA_R] = -speed / self.vehicle.geometry.rear_radius;
+        qd[THETA_F] = -speed / self.vehicle.geometry.front_radius;
+        State { q: [0.0; N_DOF], qd }
+    }
+
+    /// Static vertical loads (rear, front) [N].
+    pub fn static_loads(&self) -> Axle<f64> {
+        self.static_loads.clone()
+    }
+}
