@@ -1,1 +1,174 @@
-//! dynamics
+//! The equations of motion M(q) q̈ = Q(q, q̇, u) + f(q, q̇), from T and V by
+//! forward automatic differentiation (Lagrange, eq. 1, in inertial X, Y).
+//!
+//! With T = ½ q̇ᵀ M(q) q̇ (the model is scleronomic, T is a quadratic form):
+//! - M by polarization of T: Mij = T(q̇=ei+ej) − T(ei) − T(ej), exact;
+//! - p = ∂T/∂q̇ likewise, pi = T(q̇+ei) − T(q̇) − T(ei);
+//! - one dual-number pass seeding ψ, φ, δ (the only coordinates T and V
+//!   depend on) gives ∂T/∂q, ∂V/∂q and ∂p/∂q, hence d/dt p = M q̈ + (∂p/∂q) q̇.
+//! So f = −(∂p/∂q) q̇ + ∂T/∂q − ∂V/∂q; no term of the EOMs is typed by hand.
+
+use num_dual::DualSVec;
+use vehicle::Scalar;
+
+use crate::coords::{DELTA, N_DOF, PHI, PSI};
+use crate::energy::{kinetic, potential};
+use crate::forces::{self, Contact};
+use crate::kinematics::{Pose, Rates, pose, rates};
+use crate::model::ForceModel;
+use crate::{Inputs, Model};
+
+/// Seeded coordinates: ψ, φ, δ.
+const SEEDED: [usize; 3] = [PSI, PHI, DELTA];
+
+type D3<S> = DualSVec<S, 3>;
+
+/// Everything one evaluation of the dynamics computes.
+#[derive(Debug, Clone)]
+pub struct Evaluation<S> {
+    pub pose: Pose<S>,
+    /// Rates at the actual q̇.
+    pub rates: Rates<S>,
+    /// Rates at unit q̇ = ej: the partial velocities.
+    pub unit: [Rates<S>; N_DOF],
+    /// Mass matrix M(q) = ∂²T/∂q̇² [kg, kg m, kg m²].
+    pub mass: [[S; N_DOF]; N_DOF],
+    /// Lagrangian terms f = ∂T/∂q − ∂V/∂q − (∂p/∂q) q̇ (generalized forces units).
+    pub lagrange: [S; N_DOF],
+    /// Kinetic and potential energy [J].
+    pub kinetic: S,
+    pub potential: S,
+    /// Generalized momentum p = M q̇.
+    pub momentum: [S; N_DOF],
+}
+
+fn grad<S: Scalar>(x: &D3<S>) -> [S; 3] {
+    match &x.eps.0 {
+        Some(v) => [v[0], v[1], v[2]],
+        None => [S::zero(); 3],
+    }
+}
+
+/// Evaluate M, the Lagrangian terms and the kinematics at (q, q̇).
+pub fn evaluate<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evaluation<S> {
+    let mut qs: [D3<S>; N_DOF] = q.map(D3::from_re);
+    for (k, &i) in SEEDED.iter().enumerate() {
+        qs[i] = D3::from_re(q[i]).derivative(k);
+    }
+    let pd = pose(m, &qs);
+    let rd = rates(m, &pd, &qd.map(D3::from_re));
+    let ud: [Rates<D3<S>>; N_DOF] = std::array::from_fn(|j| {
+        let mut e = [D3::from_re(S::zero()); N_DOF];
+        e[j] = D3::from_re(S::one());
+        rates(m, &pd, &e)
+    });
+    let t = kinetic(m, &rd);
+    let v = potential(m, &pd);
+    let t_unit: [D3<S>; N_DOF] = std::array::from_fn(|j| kinetic(m, &ud[j]));
+    let p: [D3<S>; N_DOF] = std::array::from_fn(|i| kinetic(m, &rd.plus(&ud[i])) - t - t_unit[i]);
+
+    let (gt, gv) = (grad(&t), grad(&v));
+    let mut lagrange = [S::zero(); N_DOF];
+    for (k, &i) in SEEDED.iter().enumerate() {
+        lagrange[i] = gt[k] - gv[k];
+    }
+    for (i, pi) in p.iter().enumerate() {
+        let gp = grad(pi);
+        for (k, &j) in SEEDED.iter().enumerate() {
+            lagrange[i] -= gp[k] * qd[j];
+        }
+    }
+
+    let re = |x: D3<S>| x.re;
+    let unit: [Rates<S>; N_DOF] = std::array::from_fn(|j| ud[j].map(re));
+    let mut mass = [[S::zero(); N_DOF]; N_DOF];
+    for i in 0..N_DOF {
+        mass[i][i] = t_unit[i].re * 2.0;
+        for j in 0..i {
+            let mij = kinetic(m, &unit[i].plus(&unit[j])) - t_unit[i].re - t_unit[j].re;
+            mass[i][j] = mij;
+            mass[j][i] = mij;
+        }
+    }
+    Evaluation {
+        pose: pd.map(re),
+        rates: rd.map(re),
+        unit,
+        mass,
+        lagrange,
+        kinetic: t.re,
+        potential: v.re,
+        momentum: p.map(re),
+    }
+}
+
+/// Generalized forces of tires, drag and inputs, with the contacts used.
+pub fn generalized_forces<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    qd: &[S; N_DOF],
+    ev: &Evaluation<S>,
+    u: &Inputs,
+) -> ([S; N_DOF], [Contact<S>; 2]) {
+    let loads = forces::loads(m, q, &ev.pose, &ev.rates);
+    let c = forces::contacts(m, q, &ev.pose, &ev.rates, loads);
+    let drag = forces::drag(m, &ev.rates);
+    let mut qf = match m.options.forces {
+        ForceModel::Exact => forces::exact(m, &ev.unit, &c, drag),
+        ForceModel::Paper => forces::paper(m, q, &c, drag),
+    };
+    let qi = forces::inputs(m, qd, u);
+    for (a, b) in qf.iter_mut().zip(qi) {
+        *a += b;
+    }
+    (qf, c)
+}
+
+/// Solve M x = b for symmetric positive definite M (Cholesky).
+pub fn solve_spd<S: Scalar>(mass: &[[S; N_DOF]; N_DOF], b: &[S; N_DOF]) -> [S; N_DOF] {
+    let mut l = [[S::zero(); N_DOF]; N_DOF];
+    for i in 0..N_DOF {
+        for j in 0..=i {
+            let mut s = mass[i][j];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = if i == j { s.sqrt() } else { s / l[j][j] };
+        }
+    }
+    let mut y = [S::zero(); N_DOF];
+    for i in 0..N_DOF {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i][k] * y[k];
+        }
+        y[i] = s / l[i][i];
+    }
+    let mut x = [S::zero(); N_DOF];
+    for i in (0..N_DOF).rev() {
+        let mut s = y[i];
+        for k in i + 1..N_DOF {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s / l[i][i];
+    }
+    x
+}
+
+/// Accelerations q̈ and the contacts at (q, q̇) under inputs u.
+pub fn accelerations<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF], u: &Inputs) -> ([S; N_DOF], [Contact<S>; 2], Evaluation<S>) {
+    let ev = evaluate(m, q, qd);
+    let (mut rhs, c) = generalized_forces(m, q, qd, &ev, u);
+    for (r, l) in rhs.iter_mut().zip(ev.lagrange) {
+        *r += l;
+    }
+    (solve_spd(&ev.mass, &rhs), c, ev)
+}
+
+/// State derivative (q̇, q̈) as a flat 14-vector.
+pub fn state_derivative<S: Scalar>(m: &Model, x: &[S; 2 * N_DOF], u: &Inputs) -> [S; 2 * N_DOF] {
+    let q: [S; N_DOF] = std::array::from_fn(|i| x[i]);
+    let qd: [S; N_DOF] = std::array::from_fn(|i| x[N_DOF + i]);
+    let (qdd, _, _) = accelerations(m, &q, &qd, u);
+    std::array::from_fn(|i| if i < N_DOF { qd[i] } else { qdd[i - N_DOF] })
+}

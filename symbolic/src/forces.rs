@@ -1,1 +1,157 @@
-//! forces
+//! Tire contact, loads and the generalized forces Q (eqs. 2–6).
+
+use vehicle::tire::{self, Slip, TireForces};
+use vehicle::{Scalar, WheelId};
+
+use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
+use crate::kinematics::{Pose, Rates, TireFrame, down, front_tire_frame, rear_tire_frame};
+use crate::model::{ForceModel, LoadModel};
+use crate::vec3::{V3, add, dot, lift, scale};
+use crate::{Inputs, Model};
+
+/// One tire's contact state.
+#[derive(Debug, Clone, Copy)]
+pub struct Contact<S> {
+    pub frame: TireFrame<S>,
+    pub slip: Slip<S>,
+    /// Forward speed of the contact point along x_T [m/s].
+    pub vx: S,
+    /// Vertical load Z [N].
+    pub load: S,
+    pub forces: TireForces<S>,
+}
+
+impl<S: Scalar> Contact<S> {
+    /// Force of the road on the tire (Σ1 components): X x_T + Y y_T − Z ẑ [N].
+    pub fn force(&self) -> V3<S> {
+        add(
+            add(scale(self.frame.x_t, self.forces.x), scale(self.frame.y_t, self.forces.y)),
+            scale(down(), -self.load),
+        )
+    }
+    /// Tire moment on the wheel: Mx x_T + Mz ẑ [N m].
+    pub fn moment(&self) -> V3<S> {
+        add(scale(self.frame.x_t, self.forces.mx), scale(down(), self.forces.mz))
+    }
+}
+
+/// Slips from the contact kinematics: λ = −Vsx/|Vx|, tan α = −Vsy/|Vx|, with
+/// Vs the tread material's velocity at the contact and Vx the contact point's
+/// forward speed (our reading of the missing eq. 17; paper-notes).
+pub fn slip<S: Scalar>(frame: &TireFrame<S>, v_material: V3<S>, v_point: V3<S>, camber: S) -> (Slip<S>, S) {
+    let vx = dot(v_point, frame.x_t);
+    let inv = vx.abs().recip();
+    let lambda = -dot(v_material, frame.x_t) * inv;
+    let alpha = (-dot(v_material, frame.y_t) * inv).atan();
+    (Slip { lambda, alpha, camber }, vx)
+}
+
+/// Both contacts at the given loads.
+pub fn contacts<S: Scalar>(m: &Model, q: &[S; N_DOF], pose: &Pose<S>, r: &Rates<S>, loads: [S; 2]) -> [Contact<S>; 2] {
+    let g = &m.vehicle.geometry;
+    let rear_frame = rear_tire_frame(q);
+    let front_frame = front_tire_frame(pose);
+    let front_camber = match m.options.forces {
+        ForceModel::Exact => front_frame.camber,
+        // Paper: φf* = φ + δ sin ε.
+        ForceModel::Paper => q[PHI] + q[DELTA] * g.caster.sin(),
+    };
+    let (rs, rvx) = slip(&rear_frame, r.v_p_material, r.v_p, rear_frame.camber);
+    let (fs, fvx) = slip(&front_frame, r.v_s_material, r.v_s, front_camber);
+    let t = &m.vehicle.tires;
+    [
+        Contact { frame: rear_frame, slip: rs, vx: rvx, load: loads[0], forces: tire::paper(&t.rear, g.rear_radius, loads[0], &rs) },
+        Contact { frame: front_frame, slip: fs, vx: fvx, load: loads[1], forces: tire::paper(&t.front, g.front_radius, loads[1], &fs) },
+    ]
+}
+
+/// Aerodynamic drag on the centre of pressure, horizontal, opposing its
+/// velocity: −½ ρ Cd A |v| v [N].
+pub fn drag<S: Scalar>(m: &Model, r: &Rates<S>) -> V3<S> {
+    let a = &m.vehicle.aero;
+    if !m.options.aero {
+        return lift([0.0; 3]);
+    }
+    let v = [r.v_cp[0], r.v_cp[1], S::zero()];
+    let speed = (v[0] * v[0] + v[1] * v[1]).sqrt();
+    scale(v, -speed * (0.5 * a.air_density * a.drag_area))
+}
+
+/// Vertical loads: static, or static plus the quasi-static pitch balance of
+/// the whole machine, ΔZf = −[(ΣX − D) hG + D z_cp] / w with ΣX the
+/// longitudinal tire forces at static loads and D the drag.
+pub fn loads<S: Scalar>(m: &Model, q: &[S; N_DOF], pose: &Pose<S>, r: &Rates<S>) -> [S; 2] {
+    let st = &m.static_loads;
+    let stat = [S::from(st.rear), S::from(st.front)];
+    match m.options.loads {
+        LoadModel::Static => stat,
+        LoadModel::QuasiStaticTransfer => {
+            let c = contacts(m, q, pose, r, stat);
+            let d = -drag(m, r)[0];
+            let v = &m.vehicle;
+            let sum_x = c[0].forces.x + c[1].forces.x;
+            let transfer = ((sum_x - d) * v.mass_centre_height() + d * v.aero.cp_height) / v.wheelbase();
+            [stat[0] + transfer, stat[1] - transfer]
+        }
+    }
+}
+
+/// Generalized forces of the tires and the drag (without the rider's
+/// inputs), by the exact virtual work: Q_j = Σ F·∂v/∂q̇_j + M·∂ω/∂q̇_j, the
+/// partial velocities being the rates at unit q̇_j (`unit`).
+pub fn exact<S: Scalar>(m: &Model, unit: &[Rates<S>; N_DOF], c: &[Contact<S>; 2], drag: V3<S>) -> [S; N_DOF] {
+    let (fr, mr) = (c[0].force(), c[0].moment());
+    let (ff, mf) = (c[1].force(), c[1].moment());
+    let mut q = [S::zero(); N_DOF];
+    for (j, u) in unit.iter().enumerate() {
+        let mut s = S::zero();
+        if m.options.tires {
+            s += dot(fr, u.v_p_material) + dot(mr, u.omega_wr) + dot(ff, u.v_s_material) + dot(mf, u.omega_wf);
+        }
+        q[j] = s + dot(drag, u.v_cp);
+    }
+    q
+}
+
+/// The paper's generalized forces, eqs. (2)–(6) as printed (small steer; γ =
+/// δ cos ε; Zi enters (4)–(5) as the force component along z, i.e. −load).
+/// Drag acts along −X1 through A. `Qθ` carries R X only: inputs come apart.
+pub fn paper<S: Scalar>(m: &Model, q: &[S; N_DOF], c: &[Contact<S>; 2], drag: V3<S>) -> [S; N_DOF] {
+    let g = &m.vehicle.geometry;
+    let (sphi, cphi) = q[PHI].sin_cos();
+    let (se, ce) = g.caster.sin_cos();
+    let delta = q[DELTA];
+    let gamma = delta * ce;
+    let (r, f) = (&c[0].forces, &c[1].forces);
+    let zf = -c[1].load;
+    let mut out = [S::zero(); N_DOF];
+    let (mut qx1, mut qy1) = (drag[0], S::zero());
+    if m.options.tires {
+        qx1 += f.x + r.x; // (2)
+        qy1 += f.y + r.y;
+        out[PSI] = f.y * g.l - r.y * g.b + f.mz + r.mz; // (3)
+        out[PHI] = -(zf * cphi - f.y * sphi) * delta * g.trail + r.mx + f.mx * gamma.cos(); // (4)
+        out[DELTA] = (((f.y * sphi - zf * cphi) * se + (f.x - f.y * gamma) * ce) * delta - (f.y * cphi + zf * sphi)) * g.trail
+            + f.mz * ce * cphi; // (5), without τ − Kδ̇
+        out[THETA_R] = r.x * g.rear_radius; // (6), without −τw
+        out[THETA_F] = f.x * g.front_radius;
+    }
+    let (spsi, cpsi) = q[PSI].sin_cos();
+    out[X] = qx1 * cpsi - qy1 * spsi;
+    out[Y] = qx1 * spsi + qy1 * cpsi;
+    out
+}
+
+/// The rider's and drivetrain's torques and the steering damper: Qδ gets
+/// τ − K δ̇ (5), Qθi gets −τwi (6).
+pub fn inputs<S: Scalar>(m: &Model, qd: &[S; N_DOF], u: &Inputs) -> [S; N_DOF] {
+    let mut out = [S::zero(); N_DOF];
+    let k = if m.options.damper { m.vehicle.steering.damper } else { 0.0 };
+    out[DELTA] = S::from(u.tau_steer) - qd[DELTA] * k;
+    out[THETA_R] = S::from(-u.tau_rear);
+    out[THETA_F] = S::from(-u.tau_front);
+    out
+}
+
+/// Which wheel a contact index is.
+pub const WHEELS: [WheelId; 2] = WheelId::BOTH;

@@ -1,1 +1,268 @@
-//! kinematics
+//! Exact kinematics in q: body poses, mass-centre and contact velocities.
+//!
+//! Frames (paper-notes): R1 = Rz(ψ), R2 = R1·Rx(φ), R3 = R2·Ry(ε),
+//! R4 = R3·Rz(δ); x forward, y right, z down. Every vector here is given by
+//! its components in the yawing frame Σ1 (so ψ enters only through the
+//! velocity of A), points relative to A = (X, Y, 0). Velocities are inertial
+//! time derivatives, written with the rigid-body rule v_Q = v_O + ω ∧ (Q − O)
+//! exactly as the paper writes (34) and (38); a test checks them against the
+//! derivatives of the positions.
+//!
+//! The wheels are thin discs (the paper's model): the rear contact P is the
+//! disc's lowest point, b behind A; the front contact S is the lowest point of
+//! the front disc, which for δ ≠ 0 is not exactly l ahead of A nor exactly on
+//! the ground (the model has no pitch freedom, as in the paper).
+
+use vehicle::Scalar;
+
+use crate::Model;
+use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
+use crate::vec3::{self, M3, V3, add, cross, dot, lift, mul, scale, sub};
+
+/// Unit vector ẑ (down), the road normal pointing into the road.
+pub fn down<S: Scalar>() -> V3<S> {
+    lift([0.0, 0.0, 1.0])
+}
+
+/// Configuration-dependent geometry (components in Σ1, points from A) [m].
+#[derive(Debug, Clone, Copy)]
+pub struct Pose<S> {
+    /// cos ψ, sin ψ.
+    pub cos_psi: S,
+    pub sin_psi: S,
+    /// Orientation of Σ2 (rear frame) in Σ1: columns are X2, Y2, Z2.
+    pub r2: M3<S>,
+    /// Orientation of Σ3 (rear frame, axes along the steering axis).
+    pub r3: M3<S>,
+    /// Orientation of Σ4 (front frame).
+    pub r4: M3<S>,
+    /// Rear-frame mass centre Gr.
+    pub gr: V3<S>,
+    /// Foot H of the steering axis: A + a X3.
+    pub h: V3<S>,
+    /// Front-frame mass centre Gf.
+    pub gf: V3<S>,
+    /// Rear and front wheel centres.
+    pub cr: V3<S>,
+    pub cf: V3<S>,
+    /// Rear and front contact points P, S.
+    pub p: V3<S>,
+    pub s: V3<S>,
+    /// Aerodynamic centre of pressure (fixed in the rear frame).
+    pub cp: V3<S>,
+    /// Front spin axis Y4.
+    pub n_f: V3<S>,
+    /// Unit vector from the front wheel centre to S, in the wheel plane.
+    pub u_f: V3<S>,
+    /// |ẑ − (ẑ·Y4) Y4|, the normalizer of u_f.
+    pub w_f: S,
+}
+
+/// Geometry of configuration q; only ψ, φ, δ enter (X, Y and the wheel
+/// spins are cyclic by construction).
+pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
+    let g = &m.vehicle.geometry;
+    let (sp, cp_) = q[PSI].sin_cos();
+    let (sphi, cphi) = q[PHI].sin_cos();
+    let (sd, cd) = q[DELTA].sin_cos();
+    let (se, ce) = g.caster.sin_cos();
+    let r2 = vec3::rot_x(sphi, cphi);
+    let r3 = vec3::matmul(&r2, &vec3::rot_y(S::from(se), S::from(ce)));
+    let r4 = vec3::matmul(&r3, &vec3::rot_z(sd, cd));
+    let gr = mul(&r2, lift([0.0, 0.0, -g.h]));
+    let h = mul(&r3, lift([g.a, 0.0, 0.0]));
+    let gf = add(h, add(mul(&r3, lift([0.0, 0.0, -g.f])), mul(&r4, lift([g.e, 0.0, 0.0]))));
+    let rear_axle = lift([-g.b, 0.0, 0.0]);
+    let cr = add(rear_axle, mul(&r2, lift([0.0, 0.0, -g.rear_radius])));
+    let p = rear_axle;
+    let (d, zc) = m.front_wheel_offset;
+    let cf = add(h, mul(&r4, lift([d, 0.0, zc])));
+    let n_f = vec3::col(&r4, 1);
+    let z = down::<S>();
+    let w = sub(z, scale(n_f, dot(z, n_f)));
+    let w_f = vec3::norm(w);
+    let u_f = scale(w, w_f.recip());
+    let s = add(cf, scale(u_f, S::from(g.front_radius)));
+    let ar = &m.vehicle.aero;
+    let cp = mul(&r2, lift([-g.b + ar.cp_ahead_of_rear_contact, 0.0, -ar.cp_height]));
+    Pose { cos_psi: cp_, sin_psi: sp, r2, r3, r4, gr, h, gf, cr, cf, p, s, cp, n_f, u_f, w_f }
+}
+
+/// Velocity-level kinematics; linear in q̇ at a fixed pose.
+#[derive(Debug, Clone, Copy)]
+pub struct Rates<S> {
+    /// Velocity of A [m/s].
+    pub v_a: V3<S>,
+    /// Angular velocity of the rear frame Σ2 (Σ1 components) [rad/s].
+    pub omega_r: V3<S>,
+    /// Angular velocity of the front frame Σ4 [rad/s].
+    pub omega_f: V3<S>,
+    /// ωr in Σ2 components (eq. 35) [rad/s].
+    pub omega_r_body: V3<S>,
+    /// ωf in Σ4 components (eq. 39) [rad/s].
+    pub omega_f_body: V3<S>,
+    /// Velocities of Gr (eq. 34) and Gf (eq. 38) [m/s].
+    pub v_gr: V3<S>,
+    pub v_gf: V3<S>,
+    /// Wheel spin rates θ̇r, θ̇f relative to their frames [rad/s].
+    pub spin_r: S,
+    pub spin_f: S,
+    /// Total angular velocities of the wheels (eq. 43) [rad/s].
+    pub omega_wr: V3<S>,
+    pub omega_wf: V3<S>,
+    /// Velocities of the tread material at P and S [m/s].
+    pub v_p_material: V3<S>,
+    pub v_s_material: V3<S>,
+    /// Velocities of the contact points P and S as geometric points [m/s].
+    pub v_p: V3<S>,
+    pub v_s: V3<S>,
+    /// Velocity of the centre of pressure [m/s].
+    pub v_cp: V3<S>,
+    /// Steer rate δ̇ [rad/s].
+    pub steer_rate: S,
+}
+
+/// Rates of the pose at generalized velocities q̇.
+pub fn rates<S: Scalar>(m: &Model, pose: &Pose<S>, qd: &[S; N_DOF]) -> Rates<S> {
+    let (c, s) = (pose.cos_psi, pose.sin_psi);
+    let z = S::zero();
+    let v_a = [c * qd[X] + s * qd[Y], -s * qd[X] + c * qd[Y], z];
+    let omega_yaw = [z, z, qd[PSI]];
+    let omega_r = [qd[PHI], z, qd[PSI]];
+    let omega_f = add(omega_r, scale(vec3::col(&pose.r3, 2), qd[DELTA]));
+    let omega_r_body = vec3::mul_t(&pose.r2, omega_r);
+    let omega_f_body = vec3::mul_t(&pose.r4, omega_f);
+    let v_gr = add(v_a, cross(omega_r, pose.gr));
+    let v_h = add(v_a, cross(omega_r, pose.h));
+    let v_gf = add(v_h, cross(omega_f, sub(pose.gf, pose.h)));
+    let v_cr = add(v_a, cross(omega_r, pose.cr));
+    let v_cf = add(v_h, cross(omega_f, sub(pose.cf, pose.h)));
+    let omega_wr = add(omega_r, scale(vec3::col(&pose.r2, 1), qd[THETA_R]));
+    let omega_wf = add(omega_f, scale(pose.n_f, qd[THETA_F]));
+    let v_p_material = add(v_cr, cross(omega_wr, sub(pose.p, pose.cr)));
+    let v_s_material = add(v_cf, cross(omega_wf, sub(pose.s, pose.cf)));
+    let v_p = add(v_a, cross(omega_yaw, pose.p));
+    // S = Cf + Rf u, u = w/|w|, w = ẑ − (ẑ·n) n, ṅ = ωf ∧ n.
+    let zh = down::<S>();
+    let n = pose.n_f;
+    let n_dot = cross(omega_f, n);
+    let w_dot = sub(scale(n, -dot(zh, n_dot)), scale(n_dot, dot(zh, n)));
+    let u_dot = scale(sub(w_dot, scale(pose.u_f, dot(pose.u_f, w_dot))), pose.w_f.recip());
+    let v_s = add(v_cf, scale(u_dot, S::from(m.vehicle.geometry.front_radius)));
+    let v_cp = add(v_a, cross(omega_r, pose.cp));
+    Rates {
+        v_a,
+        omega_r,
+        omega_f,
+        omega_r_body,
+        omega_f_body,
+        v_gr,
+        v_gf,
+        spin_r: qd[THETA_R],
+        spin_f: qd[THETA_F],
+        omega_wr,
+        omega_wf,
+        v_p_material,
+        v_s_material,
+        v_p,
+        v_s,
+        v_cp,
+        steer_rate: qd[DELTA],
+    }
+}
+
+/// Tire frame at a contact: heading x_T, lateral y_T (both in the road plane)
+/// and the camber φ* of the wheel plane (components in Σ1).
+#[derive(Debug, Clone, Copy)]
+pub struct TireFrame<S> {
+    pub x_t: V3<S>,
+    pub y_t: V3<S>,
+    /// Camber φ* [rad], positive leaning right.
+    pub camber: S,
+}
+
+/// Rear tire frame: heading X1, camber φ (exact for the thin disc).
+pub fn rear_tire_frame<S: Scalar>(q: &[S; N_DOF]) -> TireFrame<S> {
+    TireFrame { x_t: lift([1.0, 0.0, 0.0]), y_t: lift([0.0, 1.0, 0.0]), camber: q[PHI] }
+}
+
+/// Front tire frame: heading along Y4 ∧ ẑ, camber asin(Y4·ẑ).
+pub fn front_tire_frame<S: Scalar>(pose: &Pose<S>) -> TireFrame<S> {
+    let z = down::<S>();
+    let x = cross(pose.n_f, z);
+    let x_t = scale(x, vec3::norm(x).recip());
+    let y_t = cross(z, x_t);
+    TireFrame { x_t, y_t, camber: dot(pose.n_f, z).asin() }
+}
+
+impl<S: Scalar> Rates<S> {
+    /// Apply `f` to every scalar (e.g. take real parts of dual numbers).
+    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> Rates<T> {
+        Rates {
+            v_a: self.v_a.map(&f),
+            omega_r: self.omega_r.map(&f),
+            omega_f: self.omega_f.map(&f),
+            omega_r_body: self.omega_r_body.map(&f),
+            omega_f_body: self.omega_f_body.map(&f),
+            v_gr: self.v_gr.map(&f),
+            v_gf: self.v_gf.map(&f),
+            spin_r: f(self.spin_r),
+            spin_f: f(self.spin_f),
+            omega_wr: self.omega_wr.map(&f),
+            omega_wf: self.omega_wf.map(&f),
+            v_p_material: self.v_p_material.map(&f),
+            v_s_material: self.v_s_material.map(&f),
+            v_p: self.v_p.map(&f),
+            v_s: self.v_s.map(&f),
+            v_cp: self.v_cp.map(&f),
+            steer_rate: f(self.steer_rate),
+        }
+    }
+
+    /// Sum of two rate sets: the rates of q̇₁ + q̇₂ (rates are linear in q̇).
+    pub fn plus(&self, o: &Rates<S>) -> Rates<S> {
+        Rates {
+            v_a: add(self.v_a, o.v_a),
+            omega_r: add(self.omega_r, o.omega_r),
+            omega_f: add(self.omega_f, o.omega_f),
+            omega_r_body: add(self.omega_r_body, o.omega_r_body),
+            omega_f_body: add(self.omega_f_body, o.omega_f_body),
+            v_gr: add(self.v_gr, o.v_gr),
+            v_gf: add(self.v_gf, o.v_gf),
+            spin_r: self.spin_r + o.spin_r,
+            spin_f: self.spin_f + o.spin_f,
+            omega_wr: add(self.omega_wr, o.omega_wr),
+            omega_wf: add(self.omega_wf, o.omega_wf),
+            v_p_material: add(self.v_p_material, o.v_p_material),
+            v_s_material: add(self.v_s_material, o.v_s_material),
+            v_p: add(self.v_p, o.v_p),
+            v_s: add(self.v_s, o.v_s),
+            v_cp: add(self.v_cp, o.v_cp),
+            steer_rate: self.steer_rate + o.steer_rate,
+        }
+    }
+}
+
+impl<S: Scalar> Pose<S> {
+    /// Apply `f` to every scalar.
+    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> Pose<T> {
+        Pose {
+            cos_psi: f(self.cos_psi),
+            sin_psi: f(self.sin_psi),
+            r2: self.r2.map(|row| row.map(&f)),
+            r3: self.r3.map(|row| row.map(&f)),
+            r4: self.r4.map(|row| row.map(&f)),
+            gr: self.gr.map(&f),
+            h: self.h.map(&f),
+            gf: self.gf.map(&f),
+            cr: self.cr.map(&f),
+            cf: self.cf.map(&f),
+            p: self.p.map(&f),
+            s: self.s.map(&f),
+            cp: self.cp.map(&f),
+            n_f: self.n_f.map(&f),
+            u_f: self.u_f.map(&f),
+            w_f: f(self.w_f),
+        }
+    }
+}

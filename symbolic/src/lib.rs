@@ -20,6 +20,7 @@ pub mod linearize;
 pub mod model;
 pub mod sim;
 pub mod trim;
+pub mod vec3;
 
 pub use coords::{Inputs, N_DOF, State};
 pub use model::{ForceModel, LoadModel, Model, Options};
