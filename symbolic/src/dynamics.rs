@@ -1,9 +1,10 @@
 //! The equations of motion M(q) q̈ = Q(q, q̇, u) + f(q, q̇), from T and V by
 //! forward automatic differentiation (Lagrange, eq. 1, in inertial X, Y).
 //!
-//! With T = ½ q̇ᵀ M(q) q̇ (the model is scleronomic, T is a quadratic form):
-//! - M by polarization of T: Mij = T(q̇=ei+ej) − T(ei) − T(ej), exact;
-//! - p = ∂T/∂q̇ likewise, pi = T(q̇+ei) − T(q̇) − T(ei);
+//! With T = ½ q̇ᵀ M(q) q̇ = ½ B(q̇, q̇) (scleronomic: T is a quadratic form,
+//! B its polar form, [`crate::energy::kinetic_form`]):
+//! - M = ∂²T/∂q̇² exactly: Mij = B(ei, ej);
+//! - p = ∂T/∂q̇ exactly: pi = B(q̇, ei);
 //! - one dual-number pass seeding ψ, φ, δ (the only coordinates T and V
 //!   depend on) gives ∂T/∂q, ∂V/∂q and ∂p/∂q, hence d/dt p = M q̈ + (∂p/∂q) q̇.
 //! So f = −(∂p/∂q) q̇ + ∂T/∂q − ∂V/∂q; no term of the EOMs is typed by hand.
@@ -12,7 +13,7 @@ use num_dual::DualSVec;
 use vehicle::Scalar;
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI};
-use crate::energy::{kinetic, potential};
+use crate::energy::{kinetic, kinetic_form, potential};
 use crate::forces::{self, Contact};
 use crate::kinematics::{Pose, Rates, pose, rates};
 use crate::model::ForceModel;
@@ -64,8 +65,7 @@ pub fn evaluate<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evalua
     });
     let t = kinetic(m, &rd);
     let v = potential(m, &pd);
-    let t_unit: [D3<S>; N_DOF] = std::array::from_fn(|j| kinetic(m, &ud[j]));
-    let p: [D3<S>; N_DOF] = std::array::from_fn(|i| kinetic(m, &rd.plus(&ud[i])) - t - t_unit[i]);
+    let p: [D3<S>; N_DOF] = std::array::from_fn(|i| kinetic_form(m, &rd, &ud[i]));
 
     let (gt, gv) = (grad(&t), grad(&v));
     let mut lagrange = [S::zero(); N_DOF];
@@ -83,9 +83,8 @@ pub fn evaluate<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evalua
     let unit: [Rates<S>; N_DOF] = std::array::from_fn(|j| ud[j].map(re));
     let mut mass = [[S::zero(); N_DOF]; N_DOF];
     for i in 0..N_DOF {
-        mass[i][i] = t_unit[i].re * 2.0;
-        for j in 0..i {
-            let mij = kinetic(m, &unit[i].plus(&unit[j])) - t_unit[i].re - t_unit[j].re;
+        for j in 0..=i {
+            let mij = kinetic_form(m, &unit[i], &unit[j]);
             mass[i][j] = mij;
             mass[j][i] = mij;
         }

@@ -12,24 +12,28 @@ use vehicle::Scalar;
 
 use crate::Model;
 use crate::kinematics::{Pose, Rates};
-use crate::vec3::{dot, quad};
+use crate::vec3::{bilinear, dot};
 
-/// Kinetic energy T [J] of the rates (a quadratic form in q̇).
+/// Kinetic energy T [J] of the rates: T = ½ B(r, r).
 pub fn kinetic<S: Scalar>(m: &Model, r: &Rates<S>) -> S {
+    kinetic_form(m, r, r) * S::from(0.5)
+}
+
+/// The symmetric bilinear form B of T (T(q̇) = ½ B(q̇, q̇)), evaluated on two
+/// rate sets. Written once, it gives T, the momenta pi = B(q̇, ei) and the
+/// mass matrix Mij = B(ei, ej), all mirror-exact in floating point.
+pub fn kinetic_form<S: Scalar>(m: &Model, a: &Rates<S>, b: &Rates<S>) -> S {
     let v = &m.vehicle;
-    let half = S::from(0.5);
-    let rear = (dot(r.v_gr, r.v_gr) * v.rear_frame.mass + quad(&v.rear_frame.inertia.matrix(), r.omega_r_body)) * half;
-    let front = (dot(r.v_gf, r.v_gf) * v.front_frame.mass + quad(&v.front_frame.inertia.matrix(), r.omega_f_body)) * half;
-    let spin = |inertia: f64, ratio: f64, wy: S, spin: S| -> S {
-        let rel = spin * ratio;
-        (wy * rel * 2.0 + rel * rel) * half * inertia
-    };
-    let wr = r.omega_r_body[1];
-    let wf = r.omega_f_body[1];
-    let spins = spin(v.wheels.rear.spin_inertia, 1.0, wr, r.spin_r)
-        + spin(v.wheels.front.spin_inertia, 1.0, wf, r.spin_f)
-        + spin(v.flywheels.rear.inertia, v.flywheels.rear.ratio, wr, r.spin_r)
-        + spin(v.flywheels.front.inertia, v.flywheels.front.ratio, wf, r.spin_f);
+    let rear = dot(a.v_gr, b.v_gr) * v.rear_frame.mass + bilinear(&v.rear_frame.inertia.matrix(), a.omega_r_body, b.omega_r_body);
+    let front = dot(a.v_gf, b.v_gf) * v.front_frame.mass + bilinear(&v.front_frame.inertia.matrix(), a.omega_f_body, b.omega_f_body);
+    // ½ i [(ωy + n θ̇)² − ωy²] = ½ i (2 n ωy θ̇ + n² θ̇²), polarized.
+    let spin = |inertia: f64, n: f64, wa: S, ta: S, wb: S, tb: S| -> S { ((wa * tb + wb * ta) * n + ta * tb * (n * n)) * inertia };
+    let (wra, wrb) = (a.omega_r_body[1], b.omega_r_body[1]);
+    let (wfa, wfb) = (a.omega_f_body[1], b.omega_f_body[1]);
+    let spins = spin(v.wheels.rear.spin_inertia, 1.0, wra, a.spin_r, wrb, b.spin_r)
+        + spin(v.wheels.front.spin_inertia, 1.0, wfa, a.spin_f, wfb, b.spin_f)
+        + spin(v.flywheels.rear.inertia, v.flywheels.rear.ratio, wra, a.spin_r, wrb, b.spin_r)
+        + spin(v.flywheels.front.inertia, v.flywheels.front.ratio, wfa, a.spin_f, wfb, b.spin_f);
     rear + front + spins
 }
 

@@ -2,7 +2,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::integrate::Integrator;
+use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
+use crate::dynamics;
+use crate::integrate::{self, Integrator, StepError};
 use crate::{Inputs, Model, State};
 
 /// How a run integrates and when it gives up.
@@ -114,6 +116,7 @@ pub struct Observation {
 #[derive(Debug, Clone)]
 pub struct Simulator<'m> {
     model: &'m Model,
+    config: SimConfig,
     state: State,
     t: f64,
     inputs: Inputs,
@@ -121,11 +124,22 @@ pub struct Simulator<'m> {
     h: f64,
 }
 
+fn flatten(s: &State) -> [f64; 2 * N_DOF] {
+    std::array::from_fn(|i| if i < N_DOF { s.q[i] } else { s.qd[i - N_DOF] })
+}
+
+fn unflatten(x: &[f64; 2 * N_DOF]) -> State {
+    State { q: std::array::from_fn(|i| x[i]), qd: std::array::from_fn(|i| x[N_DOF + i]) }
+}
+
 impl<'m> Simulator<'m> {
     /// Start at `initial`, time zero.
     pub fn new(model: &'m Model, initial: State, config: SimConfig) -> Self {
-        let _ = config;
-        Self { model, state: initial, t: 0.0, inputs: Inputs::default(), h: 0.0 }
+        Self { model, config, state: initial, t: 0.0, inputs: Inputs::default(), h: 0.0 }
+    }
+    /// The model being integrated.
+    pub fn model(&self) -> &'m Model {
+        self.model
     }
     /// Current time [s].
     pub fn time(&self) -> f64 {
@@ -135,14 +149,90 @@ impl<'m> Simulator<'m> {
     pub fn state(&self) -> &State {
         &self.state
     }
+    /// Inputs of the last interval.
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
     /// Integrate over `dt` [s] with `inputs` held constant. On failure the
     /// state stays at the start of the interval.
     pub fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), Failure> {
-        let _ = (inputs, dt, self.h, self.model);
-        todo!()
+        let model = self.model;
+        let mut f = |x: &[f64; 2 * N_DOF]| dynamics::state_derivative(model, x, inputs);
+        let x0 = flatten(&self.state);
+        let mut h = self.h;
+        let x1 = integrate::advance(&self.config.integrator, &mut f, &x0, self.t, dt, &mut h).map_err(|e| match e {
+            StepError::NonFinite { t } => Failure::Diverged { t_s: t },
+            StepError::StepUnderflow { t } => Failure::StepFailure { t_s: t },
+        })?;
+        let t1 = self.t + dt;
+        let next = unflatten(&x1);
+        if !x1.iter().all(|v| v.is_finite()) {
+            return Err(Failure::Diverged { t_s: t1 });
+        }
+        let roll = next.q[PHI];
+        if roll.abs() > self.config.capsize_roll {
+            return Err(Failure::Capsized { t_s: t1, roll_rad: roll });
+        }
+        if model.options().tires {
+            let obs = observe(model, t1, &next, inputs);
+            for (name, w, limit) in [
+                ("rear", &obs.rear, model.vehicle().tires.rear.slip_limit),
+                ("front", &obs.front, model.vehicle().tires.front.slip_limit),
+            ] {
+                let sigma = w.sigma;
+                if !(sigma <= limit) || !(w.lambda > -1.0) {
+                    return Err(Failure::TireLost { t_s: t1, wheel: name.to_string(), sigma });
+                }
+            }
+        }
+        self.state = next;
+        self.t = t1;
+        self.h = h;
+        self.inputs = *inputs;
+        Ok(())
     }
     /// Signals of the current state under the last inputs.
     pub fn observe(&self) -> Observation {
-        todo!()
+        observe(self.model, self.t, &self.state, &self.inputs)
+    }
+}
+
+/// Signals of a state under inputs at time `t` [s].
+pub fn observe(model: &Model, t: f64, state: &State, inputs: &Inputs) -> Observation {
+    let ev = dynamics::evaluate(model, &state.q, &state.qd);
+    let (_, c) = dynamics::generalized_forces(model, &state.q, &state.qd, &ev, inputs);
+    let wheel = |k: usize, spin: f64| {
+        let f = &c[k].forces;
+        WheelSignals {
+            lambda: c[k].slip.lambda,
+            alpha: c[k].slip.alpha,
+            camber: c[k].slip.camber,
+            sigma: f.sigma,
+            fx: f.x,
+            fy: f.y,
+            fz: c[k].load,
+            mx: f.mx,
+            mz: f.mz,
+            spin_rate: spin,
+        }
+    };
+    let (q, qd) = (&state.q, &state.qd);
+    let va = ev.rates.v_a;
+    Observation {
+        t,
+        x: q[X],
+        y: q[Y],
+        yaw: q[PSI],
+        roll: q[PHI],
+        steer: q[DELTA],
+        speed: va[0].hypot(va[1]),
+        u: va[0],
+        v: va[1],
+        yaw_rate: qd[PSI],
+        roll_rate: qd[PHI],
+        steer_rate: qd[DELTA],
+        rear: wheel(0, qd[THETA_R]),
+        front: wheel(1, qd[THETA_F]),
+        drive_power: -inputs.tau_rear * qd[THETA_R] - inputs.tau_front * qd[THETA_F],
     }
 }

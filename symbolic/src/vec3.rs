@@ -91,15 +91,15 @@ pub fn rot_z<S: Scalar>(s: S, c: S) -> M3<S> {
     let (o, z) = (S::one(), S::zero());
     [[c, -s, z], [s, c, z], [z, z, o]]
 }
-/// Quadratic form vᵀ I v with a symmetric constant matrix.
+/// Bilinear form aᵀ I b with a symmetric constant matrix.
 #[inline]
-pub fn quad<S: Scalar>(i: &[[f64; 3]; 3], v: V3<S>) -> S {
-    let iv = [
-        v[0] * i[0][0] + v[1] * i[0][1] + v[2] * i[0][2],
-        v[0] * i[1][0] + v[1] * i[1][1] + v[2] * i[1][2],
-        v[0] * i[2][0] + v[1] * i[2][1] + v[2] * i[2][2],
+pub fn bilinear<S: Scalar>(i: &[[f64; 3]; 3], a: V3<S>, b: V3<S>) -> S {
+    let ib = [
+        b[0] * i[0][0] + b[1] * i[0][1] + b[2] * i[0][2],
+        b[0] * i[1][0] + b[1] * i[1][1] + b[2] * i[1][2],
+        b[0] * i[2][0] + b[1] * i[2][1] + b[2] * i[2][2],
     ];
-    dot(v, iv)
+    dot(a, ib)
 }
 /// Lift a constant vector into the scalar type.
 #[inline]
