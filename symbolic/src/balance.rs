@@ -1,24 +1,152 @@
-//! Newton–Euler force, moment and power balances (eqs. 29–31).
+//! Newton–Euler force, moment and power balances (eqs. 29–31), computed from
+//! the kinematics and the applied forces, independently of the Lagrangian.
+//!
+//! The accelerations come from differentiating the kinematics along the
+//! motion (q̈ from the model under test). Forces and moments are in Σ1,
+//! moments about A. The model's coordinates span translation in the road
+//! plane, roll about X1 and yaw about Z1 through A: those are the balance
+//! components. The vertical force and the pitch moment are carried by the
+//! ground constraint (no heave or pitch freedom, as in the paper); they are
+//! reported as constraint reactions, not residuals.
 
+use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
+
+use crate::coords::N_DOF;
+use crate::dynamics::accelerations;
+use crate::energy::kinetic;
+use crate::forces::drag;
+use crate::kinematics::{Rates, down, pose, rates};
+use crate::vec3::{V3, add, cross, dot, lift, mul, re, scale, sub, zero};
+use crate::{Inputs, Model, State};
 
 /// Residual norms of the balances.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Balance {
-    /// |ΔF| [N] (eq. 29).
+    /// |ΔF| in the road plane [N] (eq. 29).
     pub force_n: f64,
-    /// |ΔM| about A [N m] (eq. 30).
+    /// |ΔM| about A, roll and yaw components [N m] (eq. 30).
     pub moment_nm: f64,
     /// ΔP [W] (eq. 31).
     pub power_w: f64,
 }
 
-use crate::{Inputs, Model, State};
+/// The balances term by term.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct BalanceDetail {
+    pub balance: Balance,
+    /// ΔF in Σ1 (x, y) [N].
+    pub force_residual_n: [f64; 2],
+    /// ΔM about A in Σ1 (roll x, yaw z) [N m].
+    pub moment_residual_nm: [f64; 2],
+    /// Vertical force the ground must add to the assumed loads [N].
+    pub constraint_vertical_n: f64,
+    /// Pitch moment about A the ground must add to the assumed loads [N m].
+    pub constraint_pitch_nm: f64,
+    /// Power of the drive torques Σ −τwi θ̇i [W].
+    pub drive_power_w: f64,
+    /// Power of the tire forces on the sliding tread, Σ F·v_slip (≤ 0) [W].
+    pub slip_power_w: f64,
+    /// Power of the tire moments on the wheels, Σ M·ωw [W].
+    pub tire_moment_power_w: f64,
+    /// Power of the drag [W].
+    pub aero_power_w: f64,
+    /// Power of the rider's steering torque and the damper [W].
+    pub steer_power_w: f64,
+    /// d(T + V)/dt [W].
+    pub energy_rate_w: f64,
+}
 
-/// Balances of a state under inputs, with the accelerations the model gives
-/// (eqs. 29–31 generalized to transients: inertial terms use the actual
-/// accelerations, which reduce to ω ∧ v in a steady turn).
+/// Inertial acceleration (Σ1 components) from the time derivative of Σ1
+/// components: a = d/dt(v) + ω1 ∧ v.
+fn inertial(v: V3<Dual64>, yaw_rate: f64) -> V3<f64> {
+    let val = re(v);
+    let d = v.map(|x| x.eps);
+    add(d, cross([0.0, 0.0, yaw_rate], val))
+}
+
+/// Balances of a state under inputs, with the accelerations the model gives.
 pub fn evaluate(model: &Model, state: &State, inputs: &Inputs) -> Balance {
-    let _ = (model, state, inputs);
-    todo!()
+    detail(model, state, inputs).balance
+}
+
+/// Balances with every term.
+pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
+    let (q, qd) = (&state.q, &state.qd);
+    let (qdd, c, ev) = accelerations(model, q, qd, inputs);
+    let v = model.vehicle();
+    let yaw_rate = qd[crate::coords::PSI];
+    // Kinematics differentiated along the motion.
+    let qt: [Dual64; N_DOF] = std::array::from_fn(|i| Dual64::new(q[i], qd[i]));
+    let qdt: [Dual64; N_DOF] = std::array::from_fn(|i| Dual64::new(qd[i], qdd[i]));
+    let pt = pose(model, &qt);
+    let rt: Rates<Dual64> = rates(model, &pt, &qdt);
+    let (p, r) = (&ev.pose, &ev.rates);
+    let a_gr = inertial(rt.v_gr, yaw_rate);
+    let a_gf = inertial(rt.v_gf, yaw_rate);
+    let g = if model.options().gravity { v.gravity } else { 0.0 };
+    let weight = |mass: f64| scale(lift::<f64>([0.0, 0.0, 1.0]), mass * g);
+
+    // Rate of angular momentum about each frame's mass centre (Σ1 comps).
+    let h_dot = |inertia: [[f64; 3]; 3], w: V3<Dual64>, spin: Dual64, k_spin: f64, rot: &[[f64; 3]; 3]| -> V3<f64> {
+        let wb = re(w);
+        let wdot = w.map(|x| x.eps);
+        let iw = mul(&inertia, wb);
+        let h_spin = [0.0, k_spin * spin.re, 0.0];
+        let h_spin_dot = [0.0, k_spin * spin.eps, 0.0];
+        let body = add(add(mul(&inertia, wdot), cross(wb, add(iw, h_spin))), h_spin_dot);
+        mul(rot, body)
+    };
+    let kr = v.wheels.rear.spin_inertia + v.flywheels.rear.inertia * v.flywheels.rear.ratio;
+    let kf = v.wheels.front.spin_inertia + v.flywheels.front.inertia * v.flywheels.front.ratio;
+    let hr = h_dot(v.rear_frame.inertia.matrix(), rt.omega_r_body, rt.spin_r, kr, &p.r2);
+    let hf = h_dot(v.front_frame.inertia.matrix(), rt.omega_f_body, rt.spin_f, kf, &p.r4);
+
+    let fd = drag(model, r);
+    let (mut force, mut moment) = (zero::<f64>(), zero::<f64>());
+    if model.options().tires {
+        for (k, at) in [(0, p.p), (1, p.s)] {
+            let f = c[k].force();
+            force = add(force, f);
+            moment = add(moment, add(cross(at, f), c[k].moment()));
+        }
+    }
+    force = add(force, fd);
+    moment = add(moment, cross(p.cp, fd));
+    for (mass, at, a) in [(v.rear_frame.mass, p.gr, a_gr), (v.front_frame.mass, p.gf, a_gf)] {
+        let net = sub(weight(mass), scale(a, mass));
+        force = add(force, net);
+        moment = add(moment, cross(at, net));
+    }
+    moment = sub(moment, add(hr, hf));
+
+    // Power: external and internal sources against the rate of T + V.
+    let drive = -inputs.tau_rear * qd[crate::coords::THETA_R] - inputs.tau_front * qd[crate::coords::THETA_F];
+    let (mut slip, mut tire_m) = (0.0, 0.0);
+    if model.options().tires {
+        slip = dot(c[0].force(), r.v_p_material) + dot(c[1].force(), r.v_s_material);
+        tire_m = dot(c[0].moment(), r.omega_wr) + dot(c[1].moment(), r.omega_wf);
+    }
+    let aero = dot(fd, r.v_cp);
+    let k = if model.options().damper { v.steering.damper } else { 0.0 };
+    let dd = qd[crate::coords::DELTA];
+    let steer = inputs.tau_steer * dd - k * dd * dd;
+    let t_rate = kinetic(model, &rt).eps;
+    let v_rate = -g * (v.rear_frame.mass * dot(rt.v_gr.map(|x| x.re), down()) + v.front_frame.mass * dot(r.v_gf, down()));
+    let energy_rate = t_rate + v_rate;
+    let power = drive + slip + tire_m + aero + steer - energy_rate;
+
+    BalanceDetail {
+        balance: Balance { force_n: force[0].hypot(force[1]), moment_nm: moment[0].hypot(moment[2]), power_w: power },
+        force_residual_n: [force[0], force[1]],
+        moment_residual_nm: [moment[0], moment[2]],
+        constraint_vertical_n: -force[2],
+        constraint_pitch_nm: -moment[1],
+        drive_power_w: drive,
+        slip_power_w: slip,
+        tire_moment_power_w: tire_m,
+        aero_power_w: aero,
+        steer_power_w: steer,
+        energy_rate_w: energy_rate,
+    }
 }

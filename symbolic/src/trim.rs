@@ -2,8 +2,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::balance::Balance;
-use crate::sim::WheelSignals;
+use nalgebra::{SMatrix, SVector};
+use num_dual::DualSVec64;
+use vehicle::Scalar;
+
+use crate::balance::{self, Balance};
+use crate::coords::{DELTA, N_DOF, THETA_F, THETA_R, X, Y};
+use crate::dynamics;
+use crate::sim::{WheelSignals, observe};
 use crate::{Inputs, Model, State};
 
 /// What the steady turn must achieve.
@@ -54,8 +60,116 @@ pub enum TrimError {
     NoConvergence { iterations: usize, residual: f64 },
 }
 
+/// Newton iteration limit.
+pub const MAX_ITERATIONS: usize = 60;
+/// Convergence: residual norm of the EOMs [N, N m].
+pub const TOLERANCE: f64 = 1e-9;
+
+/// Number of trim unknowns: φ, δ, v, θ̇r, θ̇f, τ, τd.
+const N: usize = 7;
+
+/// State of the steady turn for unknowns z (ψ = 0, A at the origin).
+fn state_of<S: Scalar>(t: &TrimTarget, z: &[S; N]) -> ([S; N_DOF], [S; N_DOF]) {
+    let v = z[2];
+    let u = (S::from(t.speed * t.speed) - v * v).sqrt();
+    let zero = S::zero();
+    let q = [zero, zero, zero, z[0], z[1], zero, zero];
+    let qd = [u, v, S::from(t.yaw_rate), zero, zero, z[3], z[4]];
+    (q, qd)
+}
+
+/// EOM residual M q̈ − Q − f at the steady accelerations Ẍ = −ψ̇ v, Ÿ = ψ̇ u.
+fn residual<S: Scalar>(m: &Model, t: &TrimTarget, z: &[S; N]) -> [S; N] {
+    let (q, qd) = state_of(t, z);
+    let ev = dynamics::evaluate(m, &q, &qd);
+    let (mut rhs, _) = dynamics::generalized_forces(m, &q, &qd, &ev, &Inputs::default());
+    rhs[DELTA] += z[5];
+    rhs[THETA_R] -= z[6] * (1.0 - t.front_split);
+    rhs[THETA_F] -= z[6] * t.front_split;
+    let r = S::from(t.yaw_rate);
+    let mut qdd = [S::zero(); N_DOF];
+    qdd[X] = -r * qd[Y];
+    qdd[Y] = r * qd[X];
+    std::array::from_fn(|i| {
+        let mut acc = -rhs[i] - ev.lagrange[i];
+        for j in 0..N_DOF {
+            acc += ev.mass[i][j] * qdd[j];
+        }
+        acc
+    })
+}
+
+fn check(field: &'static str, value: f64, ok: bool, rule: &'static str) -> Result<(), TrimError> {
+    if ok { Ok(()) } else { Err(TrimError::Invalid { field, value, rule }) }
+}
+
 /// Solve the steady turn by Newton with exact (AD) Jacobians.
 pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
-    let _ = (model, target);
-    todo!()
+    check("speed", target.speed, target.speed.is_finite() && target.speed > 0.0, "must be a positive number of m/s")?;
+    check("yaw_rate", target.yaw_rate, target.yaw_rate.is_finite(), "must be a finite number of rad/s")?;
+    check("front_split", target.front_split, (0.0..=1.0).contains(&target.front_split), "must lie in [0, 1]")?;
+    let v = model.vehicle();
+    let g = &v.geometry;
+    let (speed, r) = (target.speed, target.yaw_rate);
+    let drag = 0.5 * v.aero.air_density * v.aero.drag_area * speed * speed;
+    // Start from the kinematic turn: lean atan(V r / g), steer w r / (V cos ε).
+    let mut z = [
+        (speed * r / v.gravity).atan(),
+        v.wheelbase() * r / (speed * g.caster.cos()),
+        g.b * r,
+        -speed / g.rear_radius,
+        -speed / g.front_radius,
+        0.0,
+        drag * g.rear_radius,
+    ];
+    let mut res = residual(model, target, &z);
+    let mut norm = res.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut iterations = 0;
+    while norm > TOLERANCE {
+        if iterations == MAX_ITERATIONS {
+            return Err(TrimError::NoConvergence { iterations, residual: norm });
+        }
+        iterations += 1;
+        let zd: [DualSVec64<N>; N] = std::array::from_fn(|i| DualSVec64::from_re(z[i]).derivative(i));
+        let rd = residual(model, target, &zd);
+        let jac = SMatrix::<f64, N, N>::from_fn(|i, j| rd[i].eps.0.map_or(0.0, |e| e[j]));
+        let b = SVector::<f64, N>::from_fn(|i, _| -res[i]);
+        let step = jac.lu().solve(&b).ok_or(TrimError::NoConvergence { iterations, residual: norm })?;
+        // Backtracking keeps Newton inside the tire law's range far from the guess.
+        let mut alpha = 1.0;
+        loop {
+            let trial: [f64; N] = std::array::from_fn(|i| z[i] + alpha * step[i]);
+            let rt = residual(model, target, &trial);
+            let nt = rt.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if nt.is_finite() && (nt < norm || alpha < 1e-3) {
+                z = trial;
+                res = rt;
+                norm = nt;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if !norm.is_finite() {
+            return Err(TrimError::NoConvergence { iterations, residual: norm });
+        }
+    }
+    let (q, qd) = state_of(target, &z);
+    let state = State { q, qd };
+    let inputs = Inputs { tau_rear: z[6] * (1.0 - target.front_split), tau_front: z[6] * target.front_split, tau_steer: z[5] };
+    let obs = observe(model, 0.0, &state, &inputs);
+    Ok(Trim {
+        target: *target,
+        state,
+        inputs,
+        roll: z[0],
+        steer: z[1],
+        sideslip: (qd[Y] / qd[X]).atan(),
+        radius: speed / r,
+        rear: obs.rear,
+        front: obs.front,
+        drive_power: obs.drive_power,
+        balance: balance::evaluate(model, &state, &inputs),
+        iterations,
+        residual: norm,
+    })
 }
