@@ -5,11 +5,13 @@
 //! B its polar form, [`crate::energy::kinetic_form`]):
 //! - M = ∂²T/∂q̇² exactly: Mij = B(ei, ej);
 //! - p = ∂T/∂q̇ exactly: pi = B(q̇, ei);
-//! - one dual-number pass seeding ψ, φ, δ (the only coordinates T and V
-//!   depend on) gives ∂T/∂q, ∂V/∂q and ∂p/∂q, hence d/dt p = M q̈ + (∂p/∂q) q̇.
+//! - a dual-number pass seeding ψ, φ, δ (the only coordinates T and V
+//!   depend on) gives ∂T/∂q and ∂V/∂q;
+//! - a dual-number pass along the motion, q + ε q̇, gives (∂p/∂q) q̇, so
+//!   d/dt p = M q̈ + (∂p/∂q) q̇.
 //! So f = −(∂p/∂q) q̇ + ∂T/∂q − ∂V/∂q; no term of the EOMs is typed by hand.
 
-use num_dual::DualSVec;
+use num_dual::{Dual, DualSVec};
 use vehicle::Scalar;
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI};
@@ -52,35 +54,33 @@ fn grad<S: Scalar>(x: &D3<S>) -> [S; 3] {
 
 /// Evaluate M, the Lagrangian terms and the kinematics at (q, q̇).
 pub fn evaluate<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evaluation<S> {
-    let mut qs: [D3<S>; N_DOF] = q.map(D3::from_re);
-    for (k, &i) in SEEDED.iter().enumerate() {
-        qs[i] = D3::from_re(q[i]).derivative(k);
-    }
-    let pd = pose(m, &qs);
-    let rd = rates(m, &pd, &qd.map(D3::from_re));
-    let ud: [Rates<D3<S>>; N_DOF] = std::array::from_fn(|j| {
-        let mut e = [D3::from_re(S::zero()); N_DOF];
-        e[j] = D3::from_re(S::one());
-        rates(m, &pd, &e)
-    });
-    let t = kinetic(m, &rd);
-    let v = potential(m, &pd);
-    let p: [D3<S>; N_DOF] = std::array::from_fn(|i| kinetic_form(m, &rd, &ud[i]));
-
-    let (gt, gv) = (grad(&t), grad(&v));
+    // ∂T/∂q and ∂V/∂q: one dual pass per seeded coordinate.
     let mut lagrange = [S::zero(); N_DOF];
-    for (k, &i) in SEEDED.iter().enumerate() {
-        lagrange[i] = gt[k] - gv[k];
+    let qd_const = qd.map(Dual::from_re);
+    for &i in SEEDED.iter() {
+        let mut qs: [Dual<S>; N_DOF] = q.map(Dual::from_re);
+        qs[i] = Dual::new(q[i], S::one());
+        let pd = pose(m, &qs);
+        let rd = rates(m, &pd, &qd_const);
+        lagrange[i] = kinetic(m, &rd).eps - potential(m, &pd).eps;
     }
-    for (i, pi) in p.iter().enumerate() {
-        let gp = grad(pi);
-        for (k, &j) in SEEDED.iter().enumerate() {
-            lagrange[i] -= gp[k] * qd[j];
-        }
+    // p = B(q̇, ei) along the motion q + ε q̇: the ε part is (∂p/∂q) q̇.
+    let qt: [Dual<S>; N_DOF] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
+    let pt = pose(m, &qt);
+    let rt = rates(m, &pt, &qd.map(Dual::from_re));
+    let ut: [Rates<Dual<S>>; N_DOF] = std::array::from_fn(|j| {
+        let mut e = [Dual::from_re(S::zero()); N_DOF];
+        e[j] = Dual::from_re(S::one());
+        rates(m, &pt, &e)
+    });
+    let p: [Dual<S>; N_DOF] = std::array::from_fn(|i| kinetic_form(m, &rt, &ut[i]));
+    for i in 0..N_DOF {
+        lagrange[i] -= p[i].eps;
     }
 
-    let re = |x: D3<S>| x.re;
-    let unit: [Rates<S>; N_DOF] = std::array::from_fn(|j| ud[j].map(re));
+    let re = |x: Dual<S>| x.re;
+    let rates_re = rt.map(re);
+    let unit: [Rates<S>; N_DOF] = std::array::from_fn(|j| ut[j].map(re));
     let mut mass = [[S::zero(); N_DOF]; N_DOF];
     for i in 0..N_DOF {
         for j in 0..=i {
@@ -89,14 +89,15 @@ pub fn evaluate<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evalua
             mass[j][i] = mij;
         }
     }
+    let kin = kinetic(m, &rates_re);
     Evaluation {
-        pose: pd.map(re),
-        rates: rd.map(re),
+        pose: pt.map(re),
+        rates: rates_re,
         unit,
         mass,
         lagrange,
-        kinetic: t.re,
-        potential: v.re,
+        kinetic: kin,
+        potential: potential(m, &pt).re,
         momentum: p.map(re),
     }
 }
