@@ -1,1 +1,32 @@
-//! placeholder
+//! Manoeuvres, the rider, runs and their outputs: the comparison workbench
+//! shared by the symbolic model and (later) the multibody model.
+//!
+//! A [`Manoeuvre`] (TOML, [`manoeuvre`]) says what the inputs and the rider
+//! do over time; [`run::run`] drives any [`Plant`] through it at the control
+//! rate and records samples at the output rate; [`output`] writes them as CSV
+//! and JSON, atomically. [`steady_turn`] is the paper's Sec. VII
+//! verification that `awd reproduce` runs.
+//!
+//! SI units and radians throughout; degrees appear only in reports, in fields
+//! named `_deg`.
+
+#![warn(missing_docs)]
+
+pub mod controls;
+pub mod manoeuvre;
+pub mod modal_report;
+pub mod output;
+pub mod plant;
+pub mod profile;
+pub mod rider;
+pub mod run;
+pub mod steady_turn;
+pub mod trim_report;
+
+pub use controls::Controls;
+pub use manoeuvre::{Manoeuvre, ManoeuvreError};
+pub use output::OutputError;
+pub use plant::{Plant, RunFailure};
+pub use profile::Profile;
+pub use rider::{Pi, Pid, Rider};
+pub use run::{RunResult, RunSummary, Sample};

@@ -11,15 +11,35 @@ use symbolic::{Model, Options};
 use vehicle::Vehicle;
 
 fn model() -> Model {
-    let v = Vehicle::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../fixtures/vehicles/paper_awd.toml")).unwrap();
+    let v = Vehicle::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../fixtures/vehicles/paper_awd.toml"
+    ))
+    .unwrap();
     Model::new(&v, Options::default())
 }
 
 fn benches(c: &mut Criterion) {
     let m = model();
-    let t = solve(&m, &TrimTarget { speed: 15.0, yaw_rate: 0.075, front_split: 0.0 }).unwrap();
-    let x: [f64; 14] = std::array::from_fn(|i| if i < 7 { t.state.q[i] } else { t.state.qd[i - 7] });
-    c.bench_function("rhs_eval", |b| b.iter(|| state_derivative(&m, black_box(&x), black_box(&t.inputs))));
+    let t = solve(
+        &m,
+        &TrimTarget {
+            speed: 15.0,
+            yaw_rate: 0.075,
+            front_split: 0.0,
+        },
+    )
+    .unwrap();
+    let x: [f64; 14] = std::array::from_fn(|i| {
+        if i < 7 {
+            t.state.q[i]
+        } else {
+            t.state.qd[i - 7]
+        }
+    });
+    c.bench_function("rhs_eval", |b| {
+        b.iter(|| state_derivative(&m, black_box(&x), black_box(&t.inputs)))
+    });
     let mut g = c.benchmark_group("steady_turn_30s");
     g.sample_size(10);
     g.bench_function("dormand_prince_control_1khz", |b| {

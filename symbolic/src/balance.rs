@@ -84,23 +84,47 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
     let (p, r) = (&ev.pose, &ev.rates);
     let a_gr = inertial(rt.v_gr, yaw_rate);
     let a_gf = inertial(rt.v_gf, yaw_rate);
-    let g = if model.options().gravity { v.gravity } else { 0.0 };
+    let g = if model.options().gravity {
+        v.gravity
+    } else {
+        0.0
+    };
     let weight = |mass: f64| scale(lift::<f64>([0.0, 0.0, 1.0]), mass * g);
 
     // Rate of angular momentum about each frame's mass centre (Σ1 comps).
-    let h_dot = |inertia: [[f64; 3]; 3], w: V3<Dual64>, spin: Dual64, k_spin: f64, rot: &[[f64; 3]; 3]| -> V3<f64> {
+    let h_dot = |inertia: [[f64; 3]; 3],
+                 w: V3<Dual64>,
+                 spin: Dual64,
+                 k_spin: f64,
+                 rot: &[[f64; 3]; 3]|
+     -> V3<f64> {
         let wb = re(w);
         let wdot = w.map(|x| x.eps);
         let iw = mul(&inertia, wb);
         let h_spin = [0.0, k_spin * spin.re, 0.0];
         let h_spin_dot = [0.0, k_spin * spin.eps, 0.0];
-        let body = add(add(mul(&inertia, wdot), cross(wb, add(iw, h_spin))), h_spin_dot);
+        let body = add(
+            add(mul(&inertia, wdot), cross(wb, add(iw, h_spin))),
+            h_spin_dot,
+        );
         mul(rot, body)
     };
     let kr = v.wheels.rear.spin_inertia + v.flywheels.rear.inertia * v.flywheels.rear.ratio;
     let kf = v.wheels.front.spin_inertia + v.flywheels.front.inertia * v.flywheels.front.ratio;
-    let hr = h_dot(v.rear_frame.inertia.matrix(), rt.omega_r_body, rt.spin_r, kr, &p.r2);
-    let hf = h_dot(v.front_frame.inertia.matrix(), rt.omega_f_body, rt.spin_f, kf, &p.r4);
+    let hr = h_dot(
+        v.rear_frame.inertia.matrix(),
+        rt.omega_r_body,
+        rt.spin_r,
+        kr,
+        &p.r2,
+    );
+    let hf = h_dot(
+        v.front_frame.inertia.matrix(),
+        rt.omega_f_body,
+        rt.spin_f,
+        kf,
+        &p.r4,
+    );
 
     let fd = drag(model, r);
     let (mut force, mut moment) = (zero::<f64>(), zero::<f64>());
@@ -113,7 +137,10 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
     }
     force = add(force, fd);
     moment = add(moment, cross(p.cp, fd));
-    for (mass, at, a) in [(v.rear_frame.mass, p.gr, a_gr), (v.front_frame.mass, p.gf, a_gf)] {
+    for (mass, at, a) in [
+        (v.rear_frame.mass, p.gr, a_gr),
+        (v.front_frame.mass, p.gf, a_gf),
+    ] {
         let net = sub(weight(mass), scale(a, mass));
         force = add(force, net);
         moment = add(moment, cross(at, net));
@@ -121,23 +148,34 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
     moment = sub(moment, add(hr, hf));
 
     // Power: external and internal sources against the rate of T + V.
-    let drive = -inputs.tau_rear * qd[crate::coords::THETA_R] - inputs.tau_front * qd[crate::coords::THETA_F];
+    let drive = -inputs.tau_rear * qd[crate::coords::THETA_R]
+        - inputs.tau_front * qd[crate::coords::THETA_F];
     let (mut slip, mut tire_m) = (0.0, 0.0);
     if model.options().tires {
         slip = dot(c[0].force(), r.v_p_material) + dot(c[1].force(), r.v_s_material);
         tire_m = dot(c[0].moment(), r.omega_wr) + dot(c[1].moment(), r.omega_wf);
     }
     let aero = dot(fd, r.v_cp);
-    let k = if model.options().damper { v.steering.damper } else { 0.0 };
+    let k = if model.options().damper {
+        v.steering.damper
+    } else {
+        0.0
+    };
     let dd = qd[crate::coords::DELTA];
     let steer = inputs.tau_steer * dd - k * dd * dd;
     let t_rate = kinetic(model, &rt).eps;
-    let v_rate = -g * (v.rear_frame.mass * dot(rt.v_gr.map(|x| x.re), down()) + v.front_frame.mass * dot(r.v_gf, down()));
+    let v_rate = -g
+        * (v.rear_frame.mass * dot(rt.v_gr.map(|x| x.re), down())
+            + v.front_frame.mass * dot(r.v_gf, down()));
     let energy_rate = t_rate + v_rate;
     let power = drive + slip + tire_m + aero + steer - energy_rate;
 
     BalanceDetail {
-        balance: Balance { force_n: force[0].hypot(force[1]), moment_nm: moment[0].hypot(moment[2]), power_w: power },
+        balance: Balance {
+            force_n: force[0].hypot(force[1]),
+            moment_nm: moment[0].hypot(moment[2]),
+            power_w: power,
+        },
         force_residual_n: [force[0], force[1]],
         moment_residual_nm: [moment[0], moment[2]],
         constraint_vertical_n: -force[2],

@@ -5,13 +5,14 @@
 //! B its polar form, [`crate::energy::kinetic_form`]):
 //! - M = ∂²T/∂q̇² exactly: Mij = B(ei, ej);
 //! - p = ∂T/∂q̇ exactly: pi = B(q̇, ei);
-//! - a dual-number pass seeding ψ, φ, δ (the only coordinates T and V
+//! - one dual-number pass per coordinate ψ, φ, δ (the only ones T and V
 //!   depend on) gives ∂T/∂q and ∂V/∂q;
 //! - a dual-number pass along the motion, q + ε q̇, gives (∂p/∂q) q̇, so
 //!   d/dt p = M q̈ + (∂p/∂q) q̇.
+//!
 //! So f = −(∂p/∂q) q̇ + ∂T/∂q − ∂V/∂q; no term of the EOMs is typed by hand.
 
-use num_dual::{Dual, DualSVec};
+use num_dual::Dual;
 use vehicle::Scalar;
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI};
@@ -23,8 +24,6 @@ use crate::{Inputs, Model};
 
 /// Seeded coordinates: ψ, φ, δ.
 const SEEDED: [usize; 3] = [PSI, PHI, DELTA];
-
-type D3<S> = DualSVec<S, 3>;
 
 /// Everything one evaluation of the dynamics computes.
 #[derive(Debug, Clone)]
@@ -43,13 +42,6 @@ pub struct Evaluation<S> {
     pub potential: S,
     /// Generalized momentum p = M q̇.
     pub momentum: [S; N_DOF],
-}
-
-fn grad<S: Scalar>(x: &D3<S>) -> [S; 3] {
-    match &x.eps.0 {
-        Some(v) => [v[0], v[1], v[2]],
-        None => [S::zero(); 3],
-    }
 }
 
 /// Evaluate M, the Lagrangian terms and the kinematics at (q, q̇).
@@ -129,34 +121,30 @@ pub fn solve_spd<S: Scalar>(mass: &[[S; N_DOF]; N_DOF], b: &[S; N_DOF]) -> [S; N
     let mut l = [[S::zero(); N_DOF]; N_DOF];
     for i in 0..N_DOF {
         for j in 0..=i {
-            let mut s = mass[i][j];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
-            }
+            let s = mass[i][j] - (0..j).fold(S::zero(), |acc, k| acc + l[i][k] * l[j][k]);
             l[i][j] = if i == j { s.sqrt() } else { s / l[j][j] };
         }
     }
     let mut y = [S::zero(); N_DOF];
     for i in 0..N_DOF {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[i][k] * y[k];
-        }
+        let s = b[i] - (0..i).fold(S::zero(), |acc, k| acc + l[i][k] * y[k]);
         y[i] = s / l[i][i];
     }
     let mut x = [S::zero(); N_DOF];
     for i in (0..N_DOF).rev() {
-        let mut s = y[i];
-        for k in i + 1..N_DOF {
-            s -= l[k][i] * x[k];
-        }
+        let s = y[i] - (i + 1..N_DOF).fold(S::zero(), |acc, k| acc + l[k][i] * x[k]);
         x[i] = s / l[i][i];
     }
     x
 }
 
 /// Accelerations q̈ and the contacts at (q, q̇) under inputs u.
-pub fn accelerations<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF], u: &Inputs) -> ([S; N_DOF], [Contact<S>; 2], Evaluation<S>) {
+pub fn accelerations<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    qd: &[S; N_DOF],
+    u: &Inputs,
+) -> ([S; N_DOF], [Contact<S>; 2], Evaluation<S>) {
     let ev = evaluate(m, q, qd);
     let (mut rhs, c) = generalized_forces(m, q, qd, &ev, u);
     for (r, l) in rhs.iter_mut().zip(ev.lagrange) {

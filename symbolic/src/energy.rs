@@ -24,16 +24,53 @@ pub fn kinetic<S: Scalar>(m: &Model, r: &Rates<S>) -> S {
 /// mass matrix Mij = B(ei, ej), all mirror-exact in floating point.
 pub fn kinetic_form<S: Scalar>(m: &Model, a: &Rates<S>, b: &Rates<S>) -> S {
     let v = &m.vehicle;
-    let rear = dot(a.v_gr, b.v_gr) * v.rear_frame.mass + bilinear(&v.rear_frame.inertia.matrix(), a.omega_r_body, b.omega_r_body);
-    let front = dot(a.v_gf, b.v_gf) * v.front_frame.mass + bilinear(&v.front_frame.inertia.matrix(), a.omega_f_body, b.omega_f_body);
+    let rear = dot(a.v_gr, b.v_gr) * v.rear_frame.mass
+        + bilinear(
+            &v.rear_frame.inertia.matrix(),
+            a.omega_r_body,
+            b.omega_r_body,
+        );
+    let front = dot(a.v_gf, b.v_gf) * v.front_frame.mass
+        + bilinear(
+            &v.front_frame.inertia.matrix(),
+            a.omega_f_body,
+            b.omega_f_body,
+        );
     // ½ i [(ωy + n θ̇)² − ωy²] = ½ i (2 n ωy θ̇ + n² θ̇²), polarized.
-    let spin = |inertia: f64, n: f64, wa: S, ta: S, wb: S, tb: S| -> S { ((wa * tb + wb * ta) * n + ta * tb * (n * n)) * inertia };
+    let spin = |inertia: f64, n: f64, wa: S, ta: S, wb: S, tb: S| -> S {
+        ((wa * tb + wb * ta) * n + ta * tb * (n * n)) * inertia
+    };
     let (wra, wrb) = (a.omega_r_body[1], b.omega_r_body[1]);
     let (wfa, wfb) = (a.omega_f_body[1], b.omega_f_body[1]);
-    let spins = spin(v.wheels.rear.spin_inertia, 1.0, wra, a.spin_r, wrb, b.spin_r)
-        + spin(v.wheels.front.spin_inertia, 1.0, wfa, a.spin_f, wfb, b.spin_f)
-        + spin(v.flywheels.rear.inertia, v.flywheels.rear.ratio, wra, a.spin_r, wrb, b.spin_r)
-        + spin(v.flywheels.front.inertia, v.flywheels.front.ratio, wfa, a.spin_f, wfb, b.spin_f);
+    let spins = spin(
+        v.wheels.rear.spin_inertia,
+        1.0,
+        wra,
+        a.spin_r,
+        wrb,
+        b.spin_r,
+    ) + spin(
+        v.wheels.front.spin_inertia,
+        1.0,
+        wfa,
+        a.spin_f,
+        wfb,
+        b.spin_f,
+    ) + spin(
+        v.flywheels.rear.inertia,
+        v.flywheels.rear.ratio,
+        wra,
+        a.spin_r,
+        wrb,
+        b.spin_r,
+    ) + spin(
+        v.flywheels.front.inertia,
+        v.flywheels.front.ratio,
+        wfa,
+        a.spin_f,
+        wfb,
+        b.spin_f,
+    );
     rear + front + spins
 }
 

@@ -25,29 +25,53 @@ impl<S: Scalar> Contact<S> {
     /// Force of the road on the tire (Σ1 components): X x_T + Y y_T − Z ẑ [N].
     pub fn force(&self) -> V3<S> {
         add(
-            add(scale(self.frame.x_t, self.forces.x), scale(self.frame.y_t, self.forces.y)),
+            add(
+                scale(self.frame.x_t, self.forces.x),
+                scale(self.frame.y_t, self.forces.y),
+            ),
             scale(down(), -self.load),
         )
     }
     /// Tire moment on the wheel: Mx x_T + Mz ẑ [N m].
     pub fn moment(&self) -> V3<S> {
-        add(scale(self.frame.x_t, self.forces.mx), scale(down(), self.forces.mz))
+        add(
+            scale(self.frame.x_t, self.forces.mx),
+            scale(down(), self.forces.mz),
+        )
     }
 }
 
 /// Slips from the contact kinematics: λ = −Vsx/|Vx|, tan α = −Vsy/|Vx|, with
 /// Vs the tread material's velocity at the contact and Vx the contact point's
 /// forward speed (our reading of the missing eq. 17; paper-notes).
-pub fn slip<S: Scalar>(frame: &TireFrame<S>, v_material: V3<S>, v_point: V3<S>, camber: S) -> (Slip<S>, S) {
+pub fn slip<S: Scalar>(
+    frame: &TireFrame<S>,
+    v_material: V3<S>,
+    v_point: V3<S>,
+    camber: S,
+) -> (Slip<S>, S) {
     let vx = dot(v_point, frame.x_t);
     let inv = vx.abs().recip();
     let lambda = -dot(v_material, frame.x_t) * inv;
     let alpha = (-dot(v_material, frame.y_t) * inv).atan();
-    (Slip { lambda, alpha, camber }, vx)
+    (
+        Slip {
+            lambda,
+            alpha,
+            camber,
+        },
+        vx,
+    )
 }
 
 /// Both contacts at the given loads.
-pub fn contacts<S: Scalar>(m: &Model, q: &[S; N_DOF], pose: &Pose<S>, r: &Rates<S>, loads: [S; 2]) -> [Contact<S>; 2] {
+pub fn contacts<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    pose: &Pose<S>,
+    r: &Rates<S>,
+    loads: [S; 2],
+) -> [Contact<S>; 2] {
     let g = &m.vehicle.geometry;
     let rear_frame = rear_tire_frame(q);
     let front_frame = front_tire_frame(pose);
@@ -60,8 +84,20 @@ pub fn contacts<S: Scalar>(m: &Model, q: &[S; N_DOF], pose: &Pose<S>, r: &Rates<
     let (fs, fvx) = slip(&front_frame, r.v_s_material, r.v_s, front_camber);
     let t = &m.vehicle.tires;
     [
-        Contact { frame: rear_frame, slip: rs, vx: rvx, load: loads[0], forces: tire::paper(&t.rear, g.rear_radius, loads[0], &rs) },
-        Contact { frame: front_frame, slip: fs, vx: fvx, load: loads[1], forces: tire::paper(&t.front, g.front_radius, loads[1], &fs) },
+        Contact {
+            frame: rear_frame,
+            slip: rs,
+            vx: rvx,
+            load: loads[0],
+            forces: tire::paper(&t.rear, g.rear_radius, loads[0], &rs),
+        },
+        Contact {
+            frame: front_frame,
+            slip: fs,
+            vx: fvx,
+            load: loads[1],
+            forces: tire::paper(&t.front, g.front_radius, loads[1], &fs),
+        },
     ]
 }
 
@@ -90,7 +126,8 @@ pub fn loads<S: Scalar>(m: &Model, q: &[S; N_DOF], pose: &Pose<S>, r: &Rates<S>)
             let d = -drag(m, r)[0];
             let v = &m.vehicle;
             let sum_x = c[0].forces.x + c[1].forces.x;
-            let transfer = ((sum_x - d) * v.mass_centre_height() + d * v.aero.cp_height) / v.wheelbase();
+            let transfer =
+                ((sum_x - d) * v.mass_centre_height() + d * v.aero.cp_height) / v.wheelbase();
             [stat[0] + transfer, stat[1] - transfer]
         }
     }
@@ -99,14 +136,22 @@ pub fn loads<S: Scalar>(m: &Model, q: &[S; N_DOF], pose: &Pose<S>, r: &Rates<S>)
 /// Generalized forces of the tires and the drag (without the rider's
 /// inputs), by the exact virtual work: Q_j = Σ F·∂v/∂q̇_j + M·∂ω/∂q̇_j, the
 /// partial velocities being the rates at unit q̇_j (`unit`).
-pub fn exact<S: Scalar>(m: &Model, unit: &[Rates<S>; N_DOF], c: &[Contact<S>; 2], drag: V3<S>) -> [S; N_DOF] {
+pub fn exact<S: Scalar>(
+    m: &Model,
+    unit: &[Rates<S>; N_DOF],
+    c: &[Contact<S>; 2],
+    drag: V3<S>,
+) -> [S; N_DOF] {
     let (fr, mr) = (c[0].force(), c[0].moment());
     let (ff, mf) = (c[1].force(), c[1].moment());
     let mut q = [S::zero(); N_DOF];
     for (j, u) in unit.iter().enumerate() {
         let mut s = S::zero();
         if m.options.tires {
-            s += dot(fr, u.v_p_material) + dot(mr, u.omega_wr) + dot(ff, u.v_s_material) + dot(mf, u.omega_wf);
+            s += dot(fr, u.v_p_material)
+                + dot(mr, u.omega_wr)
+                + dot(ff, u.v_s_material)
+                + dot(mf, u.omega_wf);
         }
         q[j] = s + dot(drag, u.v_cp);
     }
@@ -131,7 +176,9 @@ pub fn paper<S: Scalar>(m: &Model, q: &[S; N_DOF], c: &[Contact<S>; 2], drag: V3
         qy1 += f.y + r.y;
         out[PSI] = f.y * g.l - r.y * g.b + f.mz + r.mz; // (3)
         out[PHI] = -(zf * cphi - f.y * sphi) * delta * g.trail + r.mx + f.mx * gamma.cos(); // (4)
-        out[DELTA] = (((f.y * sphi - zf * cphi) * se + (f.x - f.y * gamma) * ce) * delta - (f.y * cphi + zf * sphi)) * g.trail
+        out[DELTA] = (((f.y * sphi - zf * cphi) * se + (f.x - f.y * gamma) * ce) * delta
+            - (f.y * cphi + zf * sphi))
+            * g.trail
             + f.mz * ce * cphi; // (5), without τ − Kδ̇
         out[THETA_R] = r.x * g.rear_radius; // (6), without −τw
         out[THETA_F] = f.x * g.front_radius;
@@ -146,7 +193,11 @@ pub fn paper<S: Scalar>(m: &Model, q: &[S; N_DOF], c: &[Contact<S>; 2], drag: V3
 /// τ − K δ̇ (5), Qθi gets −τwi (6).
 pub fn inputs<S: Scalar>(m: &Model, qd: &[S; N_DOF], u: &Inputs) -> [S; N_DOF] {
     let mut out = [S::zero(); N_DOF];
-    let k = if m.options.damper { m.vehicle.steering.damper } else { 0.0 };
+    let k = if m.options.damper {
+        m.vehicle.steering.damper
+    } else {
+        0.0
+    };
     out[DELTA] = S::from(u.tau_steer) - qd[DELTA] * k;
     out[THETA_R] = S::from(-u.tau_rear);
     out[THETA_F] = S::from(-u.tau_front);

@@ -9,12 +9,20 @@ pub enum Integrator {
     /// Classic fixed-step Runge–Kutta 4 with step `step_s` [s].
     Rk4 { step_s: f64 },
     /// Embedded Dormand–Prince 5(4) with error control.
-    DormandPrince { rtol: f64, atol: f64, max_step_s: f64 },
+    DormandPrince {
+        rtol: f64,
+        atol: f64,
+        max_step_s: f64,
+    },
 }
 
 impl Default for Integrator {
     fn default() -> Self {
-        Integrator::DormandPrince { rtol: 1e-8, atol: 1e-9, max_step_s: 0.01 }
+        Integrator::DormandPrince {
+            rtol: 1e-8,
+            atol: 1e-9,
+            max_step_s: 0.01,
+        }
     }
 }
 
@@ -35,7 +43,11 @@ pub enum StepError {
 }
 
 /// One classic RK4 step of size h.
-pub fn rk4_step<const N: usize>(f: &mut impl FnMut(&[f64; N]) -> [f64; N], x: &[f64; N], h: f64) -> [f64; N] {
+pub fn rk4_step<const N: usize>(
+    f: &mut impl FnMut(&[f64; N]) -> [f64; N],
+    x: &[f64; N],
+    h: f64,
+) -> [f64; N] {
     let k1 = f(x);
     let k2 = f(&axpy(x, h / 2.0, &k1));
     let k3 = f(&axpy(x, h / 2.0, &k2));
@@ -98,12 +110,18 @@ pub fn advance<const N: usize>(
             for i in 0..n {
                 y = rk4_step(f, &y, hh);
                 if !finite(&y) {
-                    return Err(StepError::NonFinite { t: t0 + hh * (i + 1) as f64 });
+                    return Err(StepError::NonFinite {
+                        t: t0 + hh * (i + 1) as f64,
+                    });
                 }
             }
             Ok(y)
         }
-        Integrator::DormandPrince { rtol, atol, max_step_s } => {
+        Integrator::DormandPrince {
+            rtol,
+            atol,
+            max_step_s,
+        } => {
             let mut t = 0.0;
             let mut y = *x;
             let mut k1 = f(&y);
@@ -117,20 +135,34 @@ pub fn advance<const N: usize>(
                 let last = duration - t <= *h * (1.0 + 1e-12);
                 let hs = if last { duration - t } else { *h };
                 let k2 = f(&std::array::from_fn(|i| y[i] + hs * A21 * k1[i]));
-                let k3 = f(&std::array::from_fn(|i| y[i] + hs * (A31 * k1[i] + A32 * k2[i])));
-                let k4 = f(&std::array::from_fn(|i| y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i])));
-                let k5 = f(&std::array::from_fn(|i| y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])));
-                let k6 = f(&std::array::from_fn(|i| {
-                    y[i] + hs * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i])
+                let k3 = f(&std::array::from_fn(|i| {
+                    y[i] + hs * (A31 * k1[i] + A32 * k2[i])
                 }));
-                let yn: [f64; N] =
-                    std::array::from_fn(|i| y[i] + hs * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]));
+                let k4 = f(&std::array::from_fn(|i| {
+                    y[i] + hs * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i])
+                }));
+                let k5 = f(&std::array::from_fn(|i| {
+                    y[i] + hs * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])
+                }));
+                let k6 = f(&std::array::from_fn(|i| {
+                    y[i] + hs
+                        * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i])
+                }));
+                let yn: [f64; N] = std::array::from_fn(|i| {
+                    y[i] + hs * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i])
+                });
                 let k7 = f(&yn);
                 let mut err = 0.0;
                 let mut ok = finite(&yn) && finite(&k7);
                 if ok {
                     for i in 0..N {
-                        let e = hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                        let e = hs
+                            * (E1 * k1[i]
+                                + E3 * k3[i]
+                                + E4 * k4[i]
+                                + E5 * k5[i]
+                                + E6 * k6[i]
+                                + E7 * k7[i]);
                         let sc = atol + rtol * y[i].abs().max(yn[i].abs());
                         err += (e / sc).powi(2);
                     }
@@ -141,15 +173,27 @@ pub fn advance<const N: usize>(
                     t += hs;
                     y = yn;
                     k1 = k7;
-                    let grow = if err == 0.0 { MAX_GROWTH } else { (SAFETY * err.powf(-0.2)).min(MAX_GROWTH) };
+                    let grow = if err == 0.0 {
+                        MAX_GROWTH
+                    } else {
+                        (SAFETY * err.powf(-0.2)).min(MAX_GROWTH)
+                    };
                     if !last {
                         *h = (hs * grow).min(max_step_s);
                     }
                 } else {
-                    let shrink = if ok { (SAFETY * err.powf(-0.2)).max(MIN_SHRINK) } else { MIN_SHRINK };
+                    let shrink = if ok {
+                        (SAFETY * err.powf(-0.2)).max(MIN_SHRINK)
+                    } else {
+                        MIN_SHRINK
+                    };
                     *h = hs * shrink;
                     if *h < MIN_STEP_S {
-                        return Err(if ok { StepError::StepUnderflow { t: t0 + t } } else { StepError::NonFinite { t: t0 + t } });
+                        return Err(if ok {
+                            StepError::StepUnderflow { t: t0 + t }
+                        } else {
+                            StepError::NonFinite { t: t0 + t }
+                        });
                     }
                 }
             }
@@ -171,7 +215,15 @@ mod tests {
     fn rk4_is_fourth_order() {
         let err = |h: f64| {
             let mut hh = 0.0;
-            let y = advance(&Integrator::Rk4 { step_s: h }, &mut osc, &[1.0, 0.0], 0.0, 1.0, &mut hh).unwrap();
+            let y = advance(
+                &Integrator::Rk4 { step_s: h },
+                &mut osc,
+                &[1.0, 0.0],
+                0.0,
+                1.0,
+                &mut hh,
+            )
+            .unwrap();
             (y[0] - 2.0f64.cos()).abs()
         };
         let ratio = err(0.02) / err(0.01);
@@ -180,7 +232,11 @@ mod tests {
 
     #[test]
     fn dormand_prince_meets_tolerance_and_is_deterministic() {
-        let scheme = Integrator::DormandPrince { rtol: 1e-10, atol: 1e-12, max_step_s: 0.5 };
+        let scheme = Integrator::DormandPrince {
+            rtol: 1e-10,
+            atol: 1e-12,
+            max_step_s: 0.5,
+        };
         let mut h = 0.0;
         let mut x = [1.0, 0.0];
         for i in 0..10 {
@@ -199,7 +255,14 @@ mod tests {
     fn non_finite_is_reported() {
         let mut blow = |x: &[f64; 1]| [if x[0] > 2.0 { f64::NAN } else { x[0] }];
         let mut h = 0.0;
-        let r = advance(&Integrator::Rk4 { step_s: 0.01 }, &mut blow, &[1.0], 0.0, 5.0, &mut h);
+        let r = advance(
+            &Integrator::Rk4 { step_s: 0.01 },
+            &mut blow,
+            &[1.0],
+            0.0,
+            5.0,
+            &mut h,
+        );
         assert!(matches!(r, Err(StepError::NonFinite { .. })));
     }
 }

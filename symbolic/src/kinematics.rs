@@ -71,7 +71,13 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
     let r4 = vec3::matmul(&r3, &vec3::rot_z(sd, cd));
     let gr = mul(&r2, lift([0.0, 0.0, -g.h]));
     let h = mul(&r3, lift([g.a, 0.0, 0.0]));
-    let gf = add(h, add(mul(&r3, lift([0.0, 0.0, -g.f])), mul(&r4, lift([g.e, 0.0, 0.0]))));
+    let gf = add(
+        h,
+        add(
+            mul(&r3, lift([0.0, 0.0, -g.f])),
+            mul(&r4, lift([g.e, 0.0, 0.0])),
+        ),
+    );
     let rear_axle = lift([-g.b, 0.0, 0.0]);
     let cr = add(rear_axle, mul(&r2, lift([0.0, 0.0, -g.rear_radius])));
     let p = rear_axle;
@@ -84,8 +90,28 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
     let u_f = scale(w, w_f.recip());
     let s = add(cf, scale(u_f, S::from(g.front_radius)));
     let ar = &m.vehicle.aero;
-    let cp = mul(&r2, lift([-g.b + ar.cp_ahead_of_rear_contact, 0.0, -ar.cp_height]));
-    Pose { cos_psi: cp_, sin_psi: sp, r2, r3, r4, gr, h, gf, cr, cf, p, s, cp, n_f, u_f, w_f }
+    let cp = mul(
+        &r2,
+        lift([-g.b + ar.cp_ahead_of_rear_contact, 0.0, -ar.cp_height]),
+    );
+    Pose {
+        cos_psi: cp_,
+        sin_psi: sp,
+        r2,
+        r3,
+        r4,
+        gr,
+        h,
+        gf,
+        cr,
+        cf,
+        p,
+        s,
+        cp,
+        n_f,
+        u_f,
+        w_f,
+    }
 }
 
 /// Velocity-level kinematics; linear in q̇ at a fixed pose.
@@ -147,7 +173,10 @@ pub fn rates<S: Scalar>(m: &Model, pose: &Pose<S>, qd: &[S; N_DOF]) -> Rates<S> 
     let n = pose.n_f;
     let n_dot = cross(omega_f, n);
     let w_dot = sub(scale(n, -dot(zh, n_dot)), scale(n_dot, dot(zh, n)));
-    let u_dot = scale(sub(w_dot, scale(pose.u_f, dot(pose.u_f, w_dot))), pose.w_f.recip());
+    let u_dot = scale(
+        sub(w_dot, scale(pose.u_f, dot(pose.u_f, w_dot))),
+        pose.w_f.recip(),
+    );
     let v_s = add(v_cf, scale(u_dot, S::from(m.vehicle.geometry.front_radius)));
     let v_cp = add(v_a, cross(omega_r, pose.cp));
     Rates {
@@ -183,7 +212,11 @@ pub struct TireFrame<S> {
 
 /// Rear tire frame: heading X1, camber φ (exact for the thin disc).
 pub fn rear_tire_frame<S: Scalar>(q: &[S; N_DOF]) -> TireFrame<S> {
-    TireFrame { x_t: lift([1.0, 0.0, 0.0]), y_t: lift([0.0, 1.0, 0.0]), camber: q[PHI] }
+    TireFrame {
+        x_t: lift([1.0, 0.0, 0.0]),
+        y_t: lift([0.0, 1.0, 0.0]),
+        camber: q[PHI],
+    }
 }
 
 /// Front tire frame: heading along Y4 ∧ ẑ, camber asin(Y4·ẑ).
@@ -192,7 +225,11 @@ pub fn front_tire_frame<S: Scalar>(pose: &Pose<S>) -> TireFrame<S> {
     let x = cross(pose.n_f, z);
     let x_t = scale(x, vec3::norm(x).recip());
     let y_t = cross(z, x_t);
-    TireFrame { x_t, y_t, camber: dot(pose.n_f, z).asin() }
+    TireFrame {
+        x_t,
+        y_t,
+        camber: dot(pose.n_f, z).asin(),
+    }
 }
 
 impl<S: Scalar> Rates<S> {

@@ -61,22 +61,54 @@ fn reduced<S: Scalar>(m: &Model, z: &[S; N_REDUCED], u: &Inputs) -> [S; N_REDUCE
     let q = [zero, zero, zero, z[0], z[1], zero, zero];
     let qd = [z[2], z[3], z[4], z[5], z[6], z[7], z[8]];
     let (qdd, _, _) = dynamics::accelerations(m, &q, &qd, u);
-    [z[5], z[6], qdd[X] + z[4] * z[3], qdd[Y] - z[4] * z[2], qdd[PSI], qdd[PHI], qdd[DELTA], qdd[THETA_R], qdd[THETA_F]]
+    [
+        z[5],
+        z[6],
+        qdd[X] + z[4] * z[3],
+        qdd[Y] - z[4] * z[2],
+        qdd[PSI],
+        qdd[PHI],
+        qdd[DELTA],
+        qdd[THETA_R],
+        qdd[THETA_F],
+    ]
 }
 
 /// Linearize about straight running at `speed` [m/s], with the drive torque
 /// that holds the speed (the zero-yaw-rate trim).
 pub fn straight(model: &Model, speed: f64) -> Result<Linearization, TrimError> {
-    let t = trim::solve(model, &TrimTarget { speed, yaw_rate: 0.0, front_split: model.vehicle().drive.front_split })?;
+    let t = trim::solve(
+        model,
+        &TrimTarget {
+            speed,
+            yaw_rate: 0.0,
+            front_split: model.vehicle().drive.front_split,
+        },
+    )?;
     Ok(about(model, &t.state, &t.inputs))
 }
 
 /// The Jacobian ∂ż/∂z at a state (ψ taken as zero) and inputs.
-pub fn jacobian(model: &Model, state: &State, inputs: &Inputs) -> SMatrix<f64, N_REDUCED, N_REDUCED> {
+pub fn jacobian(
+    model: &Model,
+    state: &State,
+    inputs: &Inputs,
+) -> SMatrix<f64, N_REDUCED, N_REDUCED> {
     let (q, qd) = (&state.q, &state.qd);
     let (s, c) = q[PSI].sin_cos();
-    let z0 = [q[PHI], q[DELTA], c * qd[X] + s * qd[Y], -s * qd[X] + c * qd[Y], qd[PSI], qd[PHI], qd[DELTA], qd[THETA_R], qd[THETA_F]];
-    let zd: [DualSVec64<N_REDUCED>; N_REDUCED] = std::array::from_fn(|i| DualSVec64::from_re(z0[i]).derivative(i));
+    let z0 = [
+        q[PHI],
+        q[DELTA],
+        c * qd[X] + s * qd[Y],
+        -s * qd[X] + c * qd[Y],
+        qd[PSI],
+        qd[PHI],
+        qd[DELTA],
+        qd[THETA_R],
+        qd[THETA_F],
+    ];
+    let zd: [DualSVec64<N_REDUCED>; N_REDUCED] =
+        std::array::from_fn(|i| DualSVec64::from_re(z0[i]).derivative(i));
     let f = reduced(model, &zd, inputs);
     SMatrix::from_fn(|i, j| f[i].eps.0.map_or(0.0, |e| e[j]))
 }
@@ -101,7 +133,11 @@ pub fn about(model: &Model, state: &State, inputs: &Inputs) -> Linearization {
             re: l.re,
             im: l.im,
             mode,
-            damping: if l.norm() > 0.0 { -l.re / l.norm() } else { 0.0 },
+            damping: if l.norm() > 0.0 {
+                -l.re / l.norm()
+            } else {
+                0.0
+            },
             frequency_hz: l.im / (2.0 * std::f64::consts::PI),
         })
         .collect();
@@ -111,7 +147,12 @@ pub fn about(model: &Model, state: &State, inputs: &Inputs) -> Linearization {
 /// Magnitudes of an eigenvector's components, made comparable: angles [rad],
 /// rates divided by |λ| (→ angles), u and v divided by the speed, wheel
 /// spins times R over the speed.
-fn participation(a: &SMatrix<f64, N_REDUCED, N_REDUCED>, l: Complex<f64>, speed: f64, radius: f64) -> [f64; N_REDUCED] {
+fn participation(
+    a: &SMatrix<f64, N_REDUCED, N_REDUCED>,
+    l: Complex<f64>,
+    speed: f64,
+    radius: f64,
+) -> [f64; N_REDUCED] {
     let ac = a.map(|x| Complex::new(x, 0.0));
     let shift = l + Complex::new(1e-9 * (1.0 + l.norm()), 0.0);
     let m = ac - SMatrix::<Complex<f64>, N_REDUCED, N_REDUCED>::identity() * shift;
@@ -127,7 +168,17 @@ fn participation(a: &SMatrix<f64, N_REDUCED, N_REDUCED>, l: Complex<f64>, speed:
     }
     let ln = l.norm().max(1e-9);
     let v = speed.max(1e-9);
-    let w = [1.0, 1.0, 1.0 / v, 1.0 / v, 1.0 / ln, 1.0 / ln, 1.0 / ln, radius / v / ln.max(1.0), radius / v / ln.max(1.0)];
+    let w = [
+        1.0,
+        1.0,
+        1.0 / v,
+        1.0 / v,
+        1.0 / ln,
+        1.0 / ln,
+        1.0 / ln,
+        radius / v / ln.max(1.0),
+        radius / v / ln.max(1.0),
+    ];
     std::array::from_fn(|i| x[i].norm() * w[i])
 }
 
@@ -169,7 +220,10 @@ fn name_modes(raw: &[(Complex<f64>, [f64; N_REDUCED])]) -> Vec<Mode> {
             modes[i] = Mode::WheelSpin;
         } else if !fast && p[2].max(spin) > lateral {
             modes[i] = Mode::Longitudinal;
-        } else if l.re.abs() < FAST_REAL && p[0] >= p[1] && capsize.is_none_or(|(_, share)| p[0] > share) {
+        } else if l.re.abs() < FAST_REAL
+            && p[0] >= p[1]
+            && capsize.is_none_or(|(_, share)| p[0] > share)
+        {
             capsize = Some((i, p[0]));
         }
     }

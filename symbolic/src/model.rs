@@ -107,7 +107,10 @@ impl Model {
         qd[X] = speed;
         qd[THETA_R] = -speed / self.vehicle.geometry.rear_radius;
         qd[THETA_F] = -speed / self.vehicle.geometry.front_radius;
-        State { q: [0.0; N_DOF], qd }
+        State {
+            q: [0.0; N_DOF],
+            qd,
+        }
     }
 
     /// Static vertical loads (rear, front) [N].

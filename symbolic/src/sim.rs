@@ -129,13 +129,23 @@ fn flatten(s: &State) -> [f64; 2 * N_DOF] {
 }
 
 fn unflatten(x: &[f64; 2 * N_DOF]) -> State {
-    State { q: std::array::from_fn(|i| x[i]), qd: std::array::from_fn(|i| x[N_DOF + i]) }
+    State {
+        q: std::array::from_fn(|i| x[i]),
+        qd: std::array::from_fn(|i| x[N_DOF + i]),
+    }
 }
 
 impl<'m> Simulator<'m> {
     /// Start at `initial`, time zero.
     pub fn new(model: &'m Model, initial: State, config: SimConfig) -> Self {
-        Self { model, config, state: initial, t: 0.0, inputs: Inputs::default(), h: 0.0 }
+        Self {
+            model,
+            config,
+            state: initial,
+            t: 0.0,
+            inputs: Inputs::default(),
+            h: 0.0,
+        }
     }
     /// The model being integrated.
     pub fn model(&self) -> &'m Model {
@@ -160,10 +170,11 @@ impl<'m> Simulator<'m> {
         let mut f = |x: &[f64; 2 * N_DOF]| dynamics::state_derivative(model, x, inputs);
         let x0 = flatten(&self.state);
         let mut h = self.h;
-        let x1 = integrate::advance(&self.config.integrator, &mut f, &x0, self.t, dt, &mut h).map_err(|e| match e {
-            StepError::NonFinite { t } => Failure::Diverged { t_s: t },
-            StepError::StepUnderflow { t } => Failure::StepFailure { t_s: t },
-        })?;
+        let x1 = integrate::advance(&self.config.integrator, &mut f, &x0, self.t, dt, &mut h)
+            .map_err(|e| match e {
+                StepError::NonFinite { t } => Failure::Diverged { t_s: t },
+                StepError::StepUnderflow { t } => Failure::StepFailure { t_s: t },
+            })?;
         let t1 = self.t + dt;
         let next = unflatten(&x1);
         if !x1.iter().all(|v| v.is_finite()) {
@@ -171,7 +182,10 @@ impl<'m> Simulator<'m> {
         }
         let roll = next.q[PHI];
         if roll.abs() > self.config.capsize_roll {
-            return Err(Failure::Capsized { t_s: t1, roll_rad: roll });
+            return Err(Failure::Capsized {
+                t_s: t1,
+                roll_rad: roll,
+            });
         }
         if model.options().tires {
             let obs = observe(model, t1, &next, inputs);
@@ -180,8 +194,13 @@ impl<'m> Simulator<'m> {
                 ("front", &obs.front, model.vehicle().tires.front.slip_limit),
             ] {
                 let sigma = w.sigma;
-                if !(sigma <= limit) || !(w.lambda > -1.0) {
-                    return Err(Failure::TireLost { t_s: t1, wheel: name.to_string(), sigma });
+                let within = sigma <= limit && w.lambda > -1.0;
+                if !within {
+                    return Err(Failure::TireLost {
+                        t_s: t1,
+                        wheel: name.to_string(),
+                        sigma,
+                    });
                 }
             }
         }

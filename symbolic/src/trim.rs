@@ -55,7 +55,13 @@ pub struct Trim {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TrimError {
     #[error("trim target {field} = {value} is invalid: {rule}")]
-    Invalid { field: &'static str, value: f64, rule: &'static str },
+    Invalid {
+        field: &'static str,
+        value: f64,
+        rule: &'static str,
+    },
+    #[error("the solution found is no steady turn (roll {roll} rad, steer {steer} rad)")]
+    Unphysical { roll: f64, steer: f64 },
     #[error("Newton did not converge in {iterations} iterations (residual {residual})")]
     NoConvergence { iterations: usize, residual: f64 },
 }
@@ -64,6 +70,11 @@ pub enum TrimError {
 pub const MAX_ITERATIONS: usize = 60;
 /// Convergence: residual norm of the EOMs [N, N m].
 pub const TOLERANCE: f64 = 1e-9;
+
+/// Largest |roll| a trim may have [rad] (a lean past 80° is no steady turn).
+pub const MAX_ROLL_RAD: f64 = 1.4;
+/// Largest |steer| a trim may have [rad] (the steering lock region).
+pub const MAX_STEER_RAD: f64 = 0.7;
 
 /// Number of trim unknowns: φ, δ, v, θ̇r, θ̇f, τ, τd.
 const N: usize = 7;
@@ -91,23 +102,41 @@ fn residual<S: Scalar>(m: &Model, t: &TrimTarget, z: &[S; N]) -> [S; N] {
     qdd[X] = -r * qd[Y];
     qdd[Y] = r * qd[X];
     std::array::from_fn(|i| {
-        let mut acc = -rhs[i] - ev.lagrange[i];
-        for j in 0..N_DOF {
-            acc += ev.mass[i][j] * qdd[j];
-        }
-        acc
+        ev.mass[i]
+            .iter()
+            .zip(&qdd)
+            .fold(-rhs[i] - ev.lagrange[i], |acc, (mij, a)| acc + *mij * *a)
     })
 }
 
 fn check(field: &'static str, value: f64, ok: bool, rule: &'static str) -> Result<(), TrimError> {
-    if ok { Ok(()) } else { Err(TrimError::Invalid { field, value, rule }) }
+    if ok {
+        Ok(())
+    } else {
+        Err(TrimError::Invalid { field, value, rule })
+    }
 }
 
 /// Solve the steady turn by Newton with exact (AD) Jacobians.
 pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
-    check("speed", target.speed, target.speed.is_finite() && target.speed > 0.0, "must be a positive number of m/s")?;
-    check("yaw_rate", target.yaw_rate, target.yaw_rate.is_finite(), "must be a finite number of rad/s")?;
-    check("front_split", target.front_split, (0.0..=1.0).contains(&target.front_split), "must lie in [0, 1]")?;
+    check(
+        "speed",
+        target.speed,
+        target.speed.is_finite() && target.speed > 0.0,
+        "must be a positive number of m/s",
+    )?;
+    check(
+        "yaw_rate",
+        target.yaw_rate,
+        target.yaw_rate.is_finite(),
+        "must be a finite number of rad/s",
+    )?;
+    check(
+        "front_split",
+        target.front_split,
+        (0.0..=1.0).contains(&target.front_split),
+        "must lie in [0, 1]",
+    )?;
     let v = model.vehicle();
     let g = &v.geometry;
     let (speed, r) = (target.speed, target.yaw_rate);
@@ -127,14 +156,21 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
     let mut iterations = 0;
     while norm > TOLERANCE {
         if iterations == MAX_ITERATIONS {
-            return Err(TrimError::NoConvergence { iterations, residual: norm });
+            return Err(TrimError::NoConvergence {
+                iterations,
+                residual: norm,
+            });
         }
         iterations += 1;
-        let zd: [DualSVec64<N>; N] = std::array::from_fn(|i| DualSVec64::from_re(z[i]).derivative(i));
+        let zd: [DualSVec64<N>; N] =
+            std::array::from_fn(|i| DualSVec64::from_re(z[i]).derivative(i));
         let rd = residual(model, target, &zd);
         let jac = SMatrix::<f64, N, N>::from_fn(|i, j| rd[i].eps.0.map_or(0.0, |e| e[j]));
         let b = SVector::<f64, N>::from_fn(|i, _| -res[i]);
-        let step = jac.lu().solve(&b).ok_or(TrimError::NoConvergence { iterations, residual: norm })?;
+        let step = jac.lu().solve(&b).ok_or(TrimError::NoConvergence {
+            iterations,
+            residual: norm,
+        })?;
         // Backtracking keeps Newton inside the tire law's range far from the guess.
         let mut alpha = 1.0;
         loop {
@@ -150,12 +186,31 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
             alpha *= 0.5;
         }
         if !norm.is_finite() {
-            return Err(TrimError::NoConvergence { iterations, residual: norm });
+            return Err(TrimError::NoConvergence {
+                iterations,
+                residual: norm,
+            });
         }
+    }
+    // Newton can land on a root no machine rides (a steer past the lock at
+    // walking pace): refuse it rather than report it.
+    let physical = z.iter().all(|x| x.is_finite())
+        && z[0].abs() < MAX_ROLL_RAD
+        && z[1].abs() < MAX_STEER_RAD
+        && z[2].abs() < target.speed;
+    if !physical {
+        return Err(TrimError::Unphysical {
+            roll: z[0],
+            steer: z[1],
+        });
     }
     let (q, qd) = state_of(target, &z);
     let state = State { q, qd };
-    let inputs = Inputs { tau_rear: z[6] * (1.0 - target.front_split), tau_front: z[6] * target.front_split, tau_steer: z[5] };
+    let inputs = Inputs {
+        tau_rear: z[6] * (1.0 - target.front_split),
+        tau_front: z[6] * target.front_split,
+        tau_steer: z[5],
+    };
     let obs = observe(model, 0.0, &state, &inputs);
     Ok(Trim {
         target: *target,

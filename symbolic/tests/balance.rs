@@ -12,7 +12,15 @@ fn rolling_states(n: usize, seed: u64) -> Vec<(State, Inputs)> {
     (0..n)
         .map(|_| {
             let u = rng.range(8.0, 25.0);
-            let q = [rng.range(-9.0, 9.0), rng.range(-9.0, 9.0), rng.range(-3.0, 3.0), rng.range(-0.6, 0.6), rng.range(-0.1, 0.1), 0.0, 0.0];
+            let q = [
+                rng.range(-9.0, 9.0),
+                rng.range(-9.0, 9.0),
+                rng.range(-3.0, 3.0),
+                rng.range(-0.6, 0.6),
+                rng.range(-0.1, 0.1),
+                0.0,
+                0.0,
+            ];
             let (s, c) = q[2].sin_cos();
             let (vx, vy) = (u, rng.range(-0.3, 0.3));
             let qd = [
@@ -24,7 +32,11 @@ fn rolling_states(n: usize, seed: u64) -> Vec<(State, Inputs)> {
                 -u / 0.3048 * rng.range(0.99, 1.01),
                 -u / 0.3048 * rng.range(0.99, 1.01),
             ];
-            let i = Inputs { tau_rear: rng.range(-50.0, 100.0), tau_front: rng.range(-30.0, 60.0), tau_steer: rng.range(-20.0, 20.0) };
+            let i = Inputs {
+                tau_rear: rng.range(-50.0, 100.0),
+                tau_front: rng.range(-30.0, 60.0),
+                tau_steer: rng.range(-20.0, 20.0),
+            };
             (State { q, qd }, i)
         })
         .collect()
@@ -36,9 +48,21 @@ fn newton_euler_balances_hold_for_the_exact_model_in_any_motion() {
     for (s, u) in rolling_states(100, 21) {
         let d = detail(&m, &s, &u);
         let scale_f = 2500.0;
-        assert!(d.balance.force_n < 1e-9 * scale_f, "ΔF {:?}", d.force_residual_n);
-        assert!(d.balance.moment_nm < 1e-9 * scale_f, "ΔM {:?}", d.moment_residual_nm);
-        assert!(d.balance.power_w.abs() < 1e-9 * 1e5, "ΔP {}", d.balance.power_w);
+        assert!(
+            d.balance.force_n < 1e-9 * scale_f,
+            "ΔF {:?}",
+            d.force_residual_n
+        );
+        assert!(
+            d.balance.moment_nm < 1e-9 * scale_f,
+            "ΔM {:?}",
+            d.moment_residual_nm
+        );
+        assert!(
+            d.balance.power_w.abs() < 1e-9 * 1e5,
+            "ΔP {}",
+            d.balance.power_w
+        );
     }
 }
 
@@ -46,7 +70,13 @@ fn newton_euler_balances_hold_for_the_exact_model_in_any_motion() {
 fn balances_detect_a_wrong_model() {
     // The paper's printed generalized forces are not the exact virtual work:
     // evaluated on its own motion, the Newton–Euler balance sees the gap.
-    let m = model(Options { forces: ForceModel::Paper, ..Options::default() });
-    let worst = rolling_states(50, 4).iter().map(|(s, u)| detail(&m, s, u).balance.moment_nm).fold(0.0, f64::max);
+    let m = model(Options {
+        forces: ForceModel::Paper,
+        ..Options::default()
+    });
+    let worst = rolling_states(50, 4)
+        .iter()
+        .map(|(s, u)| detail(&m, s, u).balance.moment_nm)
+        .fold(0.0, f64::max);
     assert!(worst > 1e-3, "a test that cannot fail: {worst}");
 }

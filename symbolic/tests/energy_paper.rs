@@ -25,7 +25,9 @@ fn paper_t(v: &vehicle::Vehicle, q: &[f64; 7], qd: &[f64; 7]) -> f64 {
     let (mr, mf) = (v.rear_frame.mass, v.front_frame.mass);
     let ir = &v.rear_frame.inertia;
     let crxz = -ir.xz;
-    let tr = 0.5 * mr * ((x1 - h * sp * ps).powi(2) + (y1 + h * cp * ph).powi(2) + (h * sp * ph).powi(2))
+    let tr = 0.5
+        * mr
+        * ((x1 - h * sp * ps).powi(2) + (y1 + h * cp * ph).powi(2) + (h * sp * ph).powi(2))
         + 0.5 * ir.xx * ph * ph
         + 0.5 * ir.yy * (sp * ps).powi(2)
         + 0.5 * ir.zz * (cp * ps).powi(2)
@@ -33,12 +35,22 @@ fn paper_t(v: &vehicle::Vehicle, q: &[f64; 7], qd: &[f64; 7]) -> f64 {
     let fi = &v.front_frame.inertia;
     let tf = 0.5
         * mf
-        * ((x1 - e * ce * sd * de - (a * se * sp + e * sd * cp + e * se * cd * sp + f * ce * sp) * ps).powi(2)
-            + (y1 + a * se * cp * ph - e * sd * sp * ph + e * cd * cp * de + e * se * cd * cp * ph - e * se * sd * sp * de
+        * ((x1
+            - e * ce * sd * de
+            - (a * se * sp + e * sd * cp + e * se * cd * sp + f * ce * sp) * ps)
+            .powi(2)
+            + (y1 + a * se * cp * ph - e * sd * sp * ph
+                + e * cd * cp * de
+                + e * se * cd * cp * ph
+                - e * se * sd * sp * de
                 + f * ce * cp * ph
                 + (a * ce + e * cd * ce - f * se) * ps)
                 .powi(2)
-            + (a * se * sp * ph + e * sd * cp * ph + e * cd * sp * de + e * se * cd * sp * ph + e * se * sd * cp * de
+            + (a * se * sp * ph
+                + e * sd * cp * ph
+                + e * cd * sp * de
+                + e * se * cd * sp * ph
+                + e * se * sd * cp * de
                 + f * ce * sp * ph)
                 .powi(2))
         + 0.5 * fi.xx * (ce * cd * ph + (sd * sp - se * cd * cp) * ps).powi(2)
@@ -50,8 +62,18 @@ fn paper_t(v: &vehicle::Vehicle, q: &[f64; 7], qd: &[f64; 7]) -> f64 {
     let spin = |i: f64, n: f64, wy: f64, th: f64| 0.5 * i * ((wy + n * th).powi(2) - wy * wy);
     let tw = spin(v.wheels.rear.spin_inertia, 1.0, wr_y, qd[5])
         + spin(v.wheels.front.spin_inertia, 1.0, wf_y, qd[6])
-        + spin(v.flywheels.rear.inertia, v.flywheels.rear.ratio, wr_y, qd[5])
-        + spin(v.flywheels.front.inertia, v.flywheels.front.ratio, wf_y, qd[6]);
+        + spin(
+            v.flywheels.rear.inertia,
+            v.flywheels.rear.ratio,
+            wr_y,
+            qd[5],
+        )
+        + spin(
+            v.flywheels.front.inertia,
+            v.flywheels.front.ratio,
+            wf_y,
+            qd[6],
+        );
     tr + tf + tw
 }
 
@@ -78,7 +100,13 @@ fn velocities_are_the_derivatives_of_the_positions() {
         let qt: [Dual64; 7] = std::array::from_fn(|i| Dual64::new(q[i], qd[i]));
         let pd = pose(&m, &qt);
         let (s, c) = (qt[2].sin(), qt[2].cos());
-        let inertial = |v: [Dual64; 3]| [qt[0] + c * v[0] - s * v[1], qt[1] + s * v[0] + c * v[1], v[2]];
+        let inertial = |v: [Dual64; 3]| {
+            [
+                qt[0] + c * v[0] - s * v[1],
+                qt[1] + s * v[0] + c * v[1],
+                v[2],
+            ]
+        };
         let pr = pose(&m, &q);
         let r = rates(&m, &pr, &qd);
         let (sf, cf) = q[2].sin_cos();
@@ -93,7 +121,12 @@ fn velocities_are_the_derivatives_of_the_positions() {
             let dp = inertial(pos).map(|x| x.eps);
             let v = to_inertial(vel);
             for k in 0..3 {
-                assert!((dp[k] - v[k]).abs() < 1e-12 * (1.0 + v[k].abs()), "{name}[{k}]: {} vs {}", dp[k], v[k]);
+                assert!(
+                    (dp[k] - v[k]).abs() < 1e-12 * (1.0 + v[k].abs()),
+                    "{name}[{k}]: {} vs {}",
+                    dp[k],
+                    v[k]
+                );
             }
         }
     }
@@ -109,7 +142,11 @@ fn contact_points_sit_where_the_paper_puts_them_when_straight() {
         assert!((p.p[0] + g.b).abs() < 1e-15 && p.p[2].abs() < 1e-15);
         // At δ = 0, S is on the ground, a/cos ε − t ahead of A: that is l
         // (eq. 3) to within the file's rounding of a.
-        assert!((p.s[0] - (g.a / g.caster.cos() - g.trail)).abs() < 1e-12, "{}", p.s[0]);
+        assert!(
+            (p.s[0] - (g.a / g.caster.cos() - g.trail)).abs() < 1e-12,
+            "{}",
+            p.s[0]
+        );
         assert!((p.s[0] - g.l).abs() < 1e-6, "{}", p.s[0]);
         assert!(p.s[1].abs() < 1e-12 && p.s[2].abs() < 1e-12);
     }
@@ -119,5 +156,9 @@ fn contact_points_sit_where_the_paper_puts_them_when_straight() {
     let (se, ce) = g.caster.sin_cos();
     let s_axis = -p.h[2] / ce; // along Z3 from H down to the ground
     let ground = p.h[0] + s_axis * se;
-    assert!((ground - p.s[0] - g.trail).abs() < 1e-12, "trail {}", ground - p.s[0]);
+    assert!(
+        (ground - p.s[0] - g.trail).abs() < 1e-12,
+        "trail {}",
+        ground - p.s[0]
+    );
 }

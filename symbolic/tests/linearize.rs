@@ -12,15 +12,38 @@ use symbolic::{Options, State};
 #[test]
 fn ad_jacobian_equals_finite_differences() {
     let m = model(Options::default());
-    let t = solve(&m, &TrimTarget { speed: 12.0, yaw_rate: 0.1, front_split: 0.3 }).unwrap();
+    let t = solve(
+        &m,
+        &TrimTarget {
+            speed: 12.0,
+            yaw_rate: 0.1,
+            front_split: 0.3,
+        },
+    )
+    .unwrap();
     let a = jacobian(&m, &t.state, &t.inputs);
-    let to_state = |z: &[f64; 9]| State { q: [0.0, 0.0, 0.0, z[0], z[1], 0.0, 0.0], qd: [z[2], z[3], z[4], z[5], z[6], z[7], z[8]] };
+    let to_state = |z: &[f64; 9]| State {
+        q: [0.0, 0.0, 0.0, z[0], z[1], 0.0, 0.0],
+        qd: [z[2], z[3], z[4], z[5], z[6], z[7], z[8]],
+    };
     let q = &t.state;
-    let z0 = [q.q[3], q.q[4], q.qd[0], q.qd[1], q.qd[2], q.qd[3], q.qd[4], q.qd[5], q.qd[6]];
+    let z0 = [
+        q.q[3], q.q[4], q.qd[0], q.qd[1], q.qd[2], q.qd[3], q.qd[4], q.qd[5], q.qd[6],
+    ];
     let f = |z: &[f64; 9]| {
         let s = to_state(z);
         let (qdd, _, _) = symbolic::dynamics::accelerations(&m, &s.q, &s.qd, &t.inputs);
-        [z[5], z[6], qdd[0] + z[4] * z[3], qdd[1] - z[4] * z[2], qdd[2], qdd[3], qdd[4], qdd[5], qdd[6]]
+        [
+            z[5],
+            z[6],
+            qdd[0] + z[4] * z[3],
+            qdd[1] - z[4] * z[2],
+            qdd[2],
+            qdd[3],
+            qdd[4],
+            qdd[5],
+            qdd[6],
+        ]
     };
     for j in 0..9 {
         let h = 1e-6 * (1.0 + z0[j].abs());
@@ -30,7 +53,11 @@ fn ad_jacobian_equals_finite_differences() {
         let (fp, fm) = (f(&zp), f(&zm));
         for i in 0..9 {
             let fd = (fp[i] - fm[i]) / (2.0 * h);
-            assert!((fd - a[(i, j)]).abs() < 1e-5 * (1.0 + a[(i, j)].abs()), "A[{i}][{j}] AD {} FD {fd}", a[(i, j)]);
+            assert!(
+                (fd - a[(i, j)]).abs() < 1e-5 * (1.0 + a[(i, j)].abs()),
+                "A[{i}][{j}] AD {} FD {fd}",
+                a[(i, j)]
+            );
         }
     }
 }
@@ -42,11 +69,22 @@ fn longitudinal_mode_is_the_drag_time_constant() {
     let v = m.vehicle();
     for speed in [5.0, 15.0, 30.0] {
         let l = straight(&m, speed).unwrap();
-        let e = l.eigen.iter().find(|e| e.mode == Mode::Longitudinal).expect("a longitudinal mode");
+        let e = l
+            .eigen
+            .iter()
+            .find(|e| e.mode == Mode::Longitudinal)
+            .expect("a longitudinal mode");
         let r = v.geometry.rear_radius;
-        let spin = v.wheels.rear.spin_inertia + v.wheels.front.spin_inertia + v.flywheels.rear.inertia * v.flywheels.rear.ratio.powi(2);
-        let expected = -v.aero.air_density * v.aero.drag_area * speed / (v.total_mass() + spin / (r * r));
-        assert!((e.re - expected).abs() < 0.01 * expected.abs(), "{speed} m/s: {} vs {expected}", e.re);
+        let spin = v.wheels.rear.spin_inertia
+            + v.wheels.front.spin_inertia
+            + v.flywheels.rear.inertia * v.flywheels.rear.ratio.powi(2);
+        let expected =
+            -v.aero.air_density * v.aero.drag_area * speed / (v.total_mass() + spin / (r * r));
+        assert!(
+            (e.re - expected).abs() < 0.01 * expected.abs(),
+            "{speed} m/s: {} vs {expected}",
+            e.re
+        );
     }
 }
 
@@ -55,12 +93,25 @@ fn modes_are_named_and_weave_stabilizes_with_speed() {
     let m = model(Options::default());
     let slow = straight(&m, 3.0).unwrap();
     let fast = straight(&m, 15.0).unwrap();
-    let weave = |l: &symbolic::linearize::Linearization| *l.eigen.iter().find(|e| e.mode == Mode::Weave).expect("weave");
+    let weave = |l: &symbolic::linearize::Linearization| {
+        *l.eigen
+            .iter()
+            .find(|e| e.mode == Mode::Weave)
+            .expect("weave")
+    };
     assert!(weave(&slow).re > 0.0, "weave is unstable at walking speed");
     assert!(weave(&fast).re < 0.0, "and stable at 15 m/s");
     assert!(weave(&fast).frequency_hz > weave(&slow).frequency_hz);
-    for mode in [Mode::Wobble, Mode::Capsize, Mode::WheelSpin, Mode::Longitudinal] {
-        assert!(fast.eigen.iter().any(|e| e.mode == mode), "{mode:?} missing at 15 m/s");
+    for mode in [
+        Mode::Wobble,
+        Mode::Capsize,
+        Mode::WheelSpin,
+        Mode::Longitudinal,
+    ] {
+        assert!(
+            fast.eigen.iter().any(|e| e.mode == mode),
+            "{mode:?} missing at 15 m/s"
+        );
     }
     let wobble = fast.eigen.iter().find(|e| e.mode == Mode::Wobble).unwrap();
     assert!(wobble.frequency_hz > 4.0 * weave(&fast).frequency_hz);
@@ -70,11 +121,22 @@ fn modes_are_named_and_weave_stabilizes_with_speed() {
 /// perturbation of straight running, fitted over [t0, t1].
 fn fitted(speed: f64, t0: f64, t1: f64) -> Vec<(f64, f64)> {
     let m = model(Options::default());
-    let t = solve(&m, &TrimTarget { speed, yaw_rate: 0.0, front_split: 0.0 }).unwrap();
+    let t = solve(
+        &m,
+        &TrimTarget {
+            speed,
+            yaw_rate: 0.0,
+            front_split: 0.0,
+        },
+    )
+    .unwrap();
     let mut s = t.state;
     s.qd[3] = 1e-12;
     // Fixed steps: the accuracy of a linear response does not depend on its size.
-    let config = SimConfig { integrator: symbolic::integrate::Integrator::Rk4 { step_s: 1e-3 }, ..SimConfig::default() };
+    let config = SimConfig {
+        integrator: symbolic::integrate::Integrator::Rk4 { step_s: 1e-3 },
+        ..SimConfig::default()
+    };
     let mut sim = Simulator::new(&m, s, config);
     let dt = 0.002;
     let mut out = vec![];
@@ -98,7 +160,11 @@ fn capsize_eigenvalue_matches_a_nonlinear_run() {
     let (ta, pa) = series[0];
     let (tb, pb) = *series.last().unwrap();
     let rate = (pb / pa).ln() / (tb - ta);
-    assert!((rate - cap.re).abs() < 0.01 * cap.re.abs(), "run {rate}, eigenvalue {}", cap.re);
+    assert!(
+        (rate - cap.re).abs() < 0.01 * cap.re.abs(),
+        "run {rate}, eigenvalue {}",
+        cap.re
+    );
 }
 
 #[test]
@@ -109,11 +175,24 @@ fn weave_eigenvalue_matches_a_nonlinear_run() {
     let l = straight(&m, 3.0).unwrap();
     let w = l.eigen.iter().find(|e| e.mode == Mode::Weave).unwrap();
     let series = fitted(3.0, 1.0, 12.0);
-    let peaks: Vec<(f64, f64)> = series.windows(3).filter(|x| x[1].1 > x[0].1 && x[1].1 >= x[2].1).map(|x| x[1]).collect();
+    let peaks: Vec<(f64, f64)> = series
+        .windows(3)
+        .filter(|x| x[1].1 > x[0].1 && x[1].1 >= x[2].1)
+        .map(|x| x[1])
+        .collect();
     assert!(peaks.len() >= 3, "{peaks:?}");
     let (a, b) = (peaks[peaks.len() - 2], peaks[peaks.len() - 1]);
     let period = b.0 - a.0;
     let growth = (b.1 / a.1).ln() / period;
-    assert!((2.0 * std::f64::consts::PI / period - w.im).abs() < 0.01 * w.im, "ω run {}, eigen {}", 2.0 * std::f64::consts::PI / period, w.im);
-    assert!((growth - w.re).abs() < 0.02 * w.re.abs(), "growth run {growth}, eigen {}", w.re);
+    assert!(
+        (2.0 * std::f64::consts::PI / period - w.im).abs() < 0.01 * w.im,
+        "ω run {}, eigen {}",
+        2.0 * std::f64::consts::PI / period,
+        w.im
+    );
+    assert!(
+        (growth - w.re).abs() < 0.02 * w.re.abs(),
+        "growth run {growth}, eigen {}",
+        w.re
+    );
 }

@@ -24,7 +24,11 @@ fn q_of(m: &Model, phi: f64, delta: f64) -> ([f64; 7], [Contact<f64>; 2]) {
 }
 
 fn opts(forces: ForceModel) -> Options {
-    Options { forces, aero: false, ..Options::default() }
+    Options {
+        forces,
+        aero: false,
+        ..Options::default()
+    }
 }
 
 #[test]
@@ -40,17 +44,35 @@ fn at_zero_steer_exact_and_printed_forces_differ_only_by_the_identified_terms() 
         // The file's l is a/cos ε − t to within its rounding of a.
         let l_geom = g.a / ce - g.trail;
         let yaw_tol = scale + c[1].forces.y.abs() * (g.l - l_geom).abs() * 1.0001;
-        assert!((qe[2] - qp[2]).abs() < yaw_tol, "Qψ at φ = {phi}: {} vs {}", qe[2], qp[2]);
+        assert!(
+            (qe[2] - qp[2]).abs() < yaw_tol,
+            "Qψ at φ = {phi}: {} vs {}",
+            qe[2],
+            qp[2]
+        );
         for i in [0, 1, 3] {
-            assert!((qe[i] - qp[i]).abs() < scale, "Q[{i}] at φ = {phi}: {} vs {}", qe[i], qp[i]);
+            assert!(
+                (qe[i] - qp[i]).abs() < scale,
+                "Q[{i}] at φ = {phi}: {} vs {}",
+                qe[i],
+                qp[i]
+            );
         }
         let (f, z) = (&c[1].forces, c[1].load);
         let trail_arm = g.trail * (1.0 - ce) * (f.y * phi.cos() - z * phi.sin());
         let expected_delta = trail_arm + f.mx * se;
-        assert!((qe[4] - qp[4] - expected_delta).abs() < scale, "Qδ gap {} vs {expected_delta}", qe[4] - qp[4]);
+        assert!(
+            (qe[4] - qp[4] - expected_delta).abs() < scale,
+            "Qδ gap {} vs {expected_delta}",
+            qe[4] - qp[4]
+        );
         for (k, i) in [(0, 5), (1, 6)] {
             let axle = c[k].forces.mz * c[k].slip.camber.sin();
-            assert!((qe[i] - qp[i] - axle).abs() < scale, "Qθ gap {} vs {axle}", qe[i] - qp[i]);
+            assert!(
+                (qe[i] - qp[i] - axle).abs() < scale,
+                "Qθ gap {} vs {axle}",
+                qe[i] - qp[i]
+            );
         }
     }
 }
@@ -80,14 +102,23 @@ fn printed_rotations_agree_to_second_order_and_their_approximations_to_first() {
         let s = symbolic::kinematics::pose(&exact, &[0.0, 0.0, 0.0, 0.0, delta, 0.0, 0.0]).s;
         let f = c[1].force();
         rot[2] += (s[0] - exact.vehicle().geometry.l) * f[1] - s[1] * f[0];
-        (std::array::from_fn(|i| qe[i] - rot[i]), std::array::from_fn(|i| qe[i] - qp[i]))
+        (
+            std::array::from_fn(|i| qe[i] - rot[i]),
+            std::array::from_fn(|i| qe[i] - qp[i]),
+        )
     };
     let (rot1, apx1) = gap(2e-3);
     let (rot2, apx2) = gap(4e-3);
     for i in 0..3 {
         let order_rot = (rot2[i] / rot1[i]).abs().log2();
         let order_apx = (apx2[i] / apx1[i]).abs().log2();
-        assert!(order_rot > 1.8, "Q[{i}]: printed rotation gap is of order {order_rot}");
-        assert!((order_apx - 1.0).abs() < 0.2, "Q[{i}]: approximation gap is of order {order_apx}");
+        assert!(
+            order_rot > 1.8,
+            "Q[{i}]: printed rotation gap is of order {order_rot}"
+        );
+        assert!(
+            (order_apx - 1.0).abs() < 0.2,
+            "Q[{i}]: approximation gap is of order {order_apx}"
+        );
     }
 }

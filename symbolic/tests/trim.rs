@@ -8,17 +8,40 @@ use symbolic::Options;
 use symbolic::balance::detail;
 use symbolic::trim::{TrimError, TrimTarget, solve};
 
-const PAPER_TURN: TrimTarget = TrimTarget { speed: 15.0, yaw_rate: 0.075, front_split: 0.0 };
+const PAPER_TURN: TrimTarget = TrimTarget {
+    speed: 15.0,
+    yaw_rate: 0.075,
+    front_split: 0.0,
+};
 
 #[test]
 fn trim_satisfies_the_balances_to_the_floor() {
     let m = model(Options::default());
     for split in [0.0, 0.3, 0.7] {
-        let t = solve(&m, &TrimTarget { front_split: split, ..PAPER_TURN }).expect("trim converges");
-        assert!(t.iterations <= 10, "Newton took {} iterations", t.iterations);
+        let t = solve(
+            &m,
+            &TrimTarget {
+                front_split: split,
+                ..PAPER_TURN
+            },
+        )
+        .expect("trim converges");
+        assert!(
+            t.iterations <= 10,
+            "Newton took {} iterations",
+            t.iterations
+        );
         assert!(t.balance.force_n <= 1e-6, "|ΔF| = {}", t.balance.force_n);
-        assert!(t.balance.moment_nm <= 1e-6, "|ΔM| = {}", t.balance.moment_nm);
-        assert!(t.balance.power_w.abs() <= 1e-6, "ΔP = {}", t.balance.power_w);
+        assert!(
+            t.balance.moment_nm <= 1e-6,
+            "|ΔM| = {}",
+            t.balance.moment_nm
+        );
+        assert!(
+            t.balance.power_w.abs() <= 1e-6,
+            "ΔP = {}",
+            t.balance.power_w
+        );
         // Split honoured.
         let total = t.inputs.tau_rear + t.inputs.tau_front;
         assert!((t.inputs.tau_front - split * total).abs() < 1e-9 * total.abs());
@@ -36,8 +59,10 @@ fn roll_matches_the_moment_balance_of_a_leaning_machine_with_gyroscopic_wheels()
     let mass = v.total_mass();
     let hg = v.mass_centre_height();
     let ay = PAPER_TURN.yaw_rate * t.state.qd[0];
-    let hs = (v.wheels.rear.spin_inertia + v.flywheels.rear.inertia * v.flywheels.rear.ratio) * t.rear.spin_rate
-        + (v.wheels.front.spin_inertia + v.flywheels.front.inertia * v.flywheels.front.ratio) * t.front.spin_rate;
+    let hs = (v.wheels.rear.spin_inertia + v.flywheels.rear.inertia * v.flywheels.rear.ratio)
+        * t.rear.spin_rate
+        + (v.wheels.front.spin_inertia + v.flywheels.front.inertia * v.flywheels.front.ratio)
+            * t.front.spin_rate;
     let mx = t.rear.mx + t.front.mx;
     let g = v.gravity;
     let mut phi: f64 = (ay / g).atan();
@@ -46,10 +71,21 @@ fn roll_matches_the_moment_balance_of_a_leaning_machine_with_gyroscopic_wheels()
         phi = (rhs / (mass * g * hg)).asin();
     }
     let err_deg = (t.roll - phi).to_degrees().abs();
-    assert!(err_deg < 0.05, "trim roll {:.4}°, analytic {:.4}°", t.roll.to_degrees(), phi.to_degrees());
+    assert!(
+        err_deg < 0.05,
+        "trim roll {:.4}°, analytic {:.4}°",
+        t.roll.to_degrees(),
+        phi.to_degrees()
+    );
     let no_gyro = ((mass * ay * hg * phi.cos() - mx) / (mass * g * hg)).asin();
-    assert!((t.roll - no_gyro).to_degrees().abs() > 0.2, "the gyroscopic term must matter");
-    assert!(t.roll > (ay / g).atan(), "gyroscopic and overturning moments add lean");
+    assert!(
+        (t.roll - no_gyro).to_degrees().abs() > 0.2,
+        "the gyroscopic term must matter"
+    );
+    assert!(
+        t.roll > (ay / g).atan(),
+        "gyroscopic and overturning moments add lean"
+    );
 }
 
 #[test]
@@ -63,7 +99,12 @@ fn steer_matches_the_kinematic_steer_corrected_by_the_slip_angles() {
     let w = m.vehicle().wheelbase();
     let ground = w / t.radius + t.front.alpha - t.rear.alpha;
     let predicted = ground * t.roll.cos() / g.caster.cos();
-    assert!((t.steer - predicted).abs() < 0.02 * predicted, "trim δ {:.4}°, predicted {:.4}°", t.steer.to_degrees(), predicted.to_degrees());
+    assert!(
+        (t.steer - predicted).abs() < 0.02 * predicted,
+        "trim δ {:.4}°, predicted {:.4}°",
+        t.steer.to_degrees(),
+        predicted.to_degrees()
+    );
 }
 
 #[test]
@@ -76,15 +117,30 @@ fn drive_power_is_drag_dominated() {
     // Every watt is accounted for: drag, slip and tire-moment losses.
     let sum = -(d.aero_power_w + d.slip_power_w + d.tire_moment_power_w);
     assert!((t.drive_power - sum).abs() < 1e-6);
-    assert!((d.aero_power_w + drag_power).abs() < 0.01 * drag_power, "drag power {}", d.aero_power_w);
-    assert!(t.drive_power > drag_power && t.drive_power < 1.05 * drag_power, "P = {}", t.drive_power);
+    assert!(
+        (d.aero_power_w + drag_power).abs() < 0.01 * drag_power,
+        "drag power {}",
+        d.aero_power_w
+    );
+    assert!(
+        t.drive_power > drag_power && t.drive_power < 1.05 * drag_power,
+        "P = {}",
+        t.drive_power
+    );
 }
 
 #[test]
 fn a_left_turn_trims_to_the_mirror_of_the_right_turn() {
     let m = model(Options::default());
     let r = solve(&m, &PAPER_TURN).unwrap();
-    let l = solve(&m, &TrimTarget { yaw_rate: -PAPER_TURN.yaw_rate, ..PAPER_TURN }).unwrap();
+    let l = solve(
+        &m,
+        &TrimTarget {
+            yaw_rate: -PAPER_TURN.yaw_rate,
+            ..PAPER_TURN
+        },
+    )
+    .unwrap();
     assert!((r.roll + l.roll).abs() < 1e-12 && (r.steer + l.steer).abs() < 1e-12);
     assert!((r.inputs.tau_steer + l.inputs.tau_steer).abs() < 1e-9);
     assert!((r.drive_power - l.drive_power).abs() < 1e-9);
@@ -94,9 +150,18 @@ fn a_left_turn_trims_to_the_mirror_of_the_right_turn() {
 fn bad_targets_are_refused() {
     let m = model(Options::default());
     for t in [
-        TrimTarget { speed: -1.0, ..PAPER_TURN },
-        TrimTarget { speed: f64::NAN, ..PAPER_TURN },
-        TrimTarget { front_split: 1.5, ..PAPER_TURN },
+        TrimTarget {
+            speed: -1.0,
+            ..PAPER_TURN
+        },
+        TrimTarget {
+            speed: f64::NAN,
+            ..PAPER_TURN
+        },
+        TrimTarget {
+            front_split: 1.5,
+            ..PAPER_TURN
+        },
     ] {
         assert!(matches!(solve(&m, &t), Err(TrimError::Invalid { .. })));
     }

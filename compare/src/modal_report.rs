@@ -1,0 +1,98 @@
+//! Eigenvalues about straight running at several speeds, as reported by
+//! `awd linearize`: JSON or a readable table.
+
+use std::fmt::Write as _;
+
+use serde::{Deserialize, Serialize};
+use symbolic::linearize::{Eigen, Linearization, Mode};
+
+/// One eigenvalue (one per conjugate pair, im ≥ 0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EigenReport {
+    /// Real part [1/s].
+    pub re: f64,
+    /// Imaginary part [rad/s].
+    pub im: f64,
+    /// Mode name from the eigenvector and frequency.
+    pub mode: Mode,
+    /// Damping ratio ζ = −re/|λ| [-].
+    pub damping: f64,
+    /// Damped frequency im/2π [Hz].
+    pub frequency_hz: f64,
+}
+
+impl From<&Eigen> for EigenReport {
+    fn from(e: &Eigen) -> Self {
+        Self {
+            re: e.re,
+            im: e.im,
+            mode: e.mode,
+            damping: e.damping,
+            frequency_hz: e.frequency_hz,
+        }
+    }
+}
+
+/// The eigenvalues at one speed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpeedModes {
+    /// Speed of straight running [m/s].
+    pub speed_mps: f64,
+    /// Eigenvalues, sorted by real part descending.
+    pub eigenvalues: Vec<EigenReport>,
+}
+
+impl From<&Linearization> for SpeedModes {
+    fn from(l: &Linearization) -> Self {
+        Self {
+            speed_mps: l.speed,
+            eigenvalues: l.eigen.iter().map(EigenReport::from).collect(),
+        }
+    }
+}
+
+/// The whole `awd linearize` answer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModalReport {
+    /// One entry per requested speed, in the order asked.
+    pub speeds: Vec<SpeedModes>,
+}
+
+/// Snake-case name of a mode, as in the JSON.
+fn mode_name(m: Mode) -> &'static str {
+    match m {
+        Mode::Weave => "weave",
+        Mode::Wobble => "wobble",
+        Mode::Capsize => "capsize",
+        Mode::WheelSpin => "wheel_spin",
+        Mode::Longitudinal => "longitudinal",
+        Mode::Other => "other",
+    }
+}
+
+impl ModalReport {
+    /// A readable table: one row per eigenvalue.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "{:>10} {:>13} {:>13} {:>10} {:>12}  mode",
+            "speed m/s", "re 1/s", "im rad/s", "damping", "freq Hz"
+        );
+        for sp in &self.speeds {
+            for e in &sp.eigenvalues {
+                let _ = writeln!(
+                    s,
+                    "{:>10.3} {:>13.6} {:>13.6} {:>10.4} {:>12.5}  {}",
+                    sp.speed_mps,
+                    e.re,
+                    e.im,
+                    e.damping,
+                    e.frequency_hz,
+                    mode_name(e.mode)
+                );
+            }
+        }
+        s
+    }
+}

@@ -1,0 +1,202 @@
+//! Drive a [`Plant`] through a [`Manoeuvre`]: inputs updated at the control
+//! rate and held between ticks, samples recorded at the output rate.
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+use symbolic::balance::{self, Balance};
+use symbolic::sim::Observation;
+use symbolic::{Inputs, Model, State};
+
+use crate::controls::Controls;
+use crate::manoeuvre::Manoeuvre;
+use crate::plant::{Plant, RunFailure};
+
+/// Status of a run that reached the end of the manoeuvre.
+pub const STATUS_OK: &str = "ok";
+
+/// Most samples reserved up front [-]; longer runs grow the buffer as they go.
+const MAX_PREALLOCATED_SAMPLES: u64 = 1 << 20;
+
+/// One recorded instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time of the control tick, k / control rate [s].
+    pub t_s: f64,
+    /// What the plant showed at that tick.
+    pub observation: Observation,
+    /// The inputs held over the interval that ended at this tick: the ones
+    /// the observation is under (zero at t = 0) [N m].
+    pub inputs: Inputs,
+    /// The symbolic state, if the plant has one.
+    pub state: Option<State>,
+}
+
+/// The outcome of a run: the samples up to the end or the failure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    /// Samples at the output rate, up to the end or the last tick before a failure.
+    pub samples: Vec<Sample>,
+    /// [`STATUS_OK`] or the failure's status word (e.g. `capsized`).
+    pub status: String,
+    /// The failure, if the run stopped early.
+    pub failure: Option<RunFailure>,
+    /// When the failure happened [s]; `None` when ok.
+    pub failure_time_s: Option<f64>,
+    /// Simulated time completed [s].
+    pub sim_time_s: f64,
+    /// Wall-clock time of the run [s].
+    pub wall_time_s: f64,
+    /// Simulated over wall-clock time [-]; `None` when the wall time is zero.
+    pub real_time_factor: Option<f64>,
+    /// The drive split used, ξ [-].
+    pub front_split: f64,
+}
+
+/// The serializable summary of a run, as printed and written by `awd`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunSummary {
+    /// [`STATUS_OK`] or the failure's status word.
+    pub status: String,
+    /// When the failure happened [s]; null when ok.
+    pub failure_time_s: Option<f64>,
+    /// The failure's explanation; null when ok.
+    pub failure_message: Option<String>,
+    /// Simulated time completed [s].
+    pub sim_time_s: f64,
+    /// Wall-clock time of the run [s].
+    pub wall_time_s: f64,
+    /// Simulated over wall-clock time [-]; null when the wall time is zero.
+    pub real_time_factor: Option<f64>,
+    /// Number of recorded samples [-].
+    pub samples: usize,
+    /// The drive split used, ξ [-].
+    pub front_split: f64,
+}
+
+impl RunResult {
+    /// Whether the run reached the end of the manoeuvre.
+    pub fn is_ok(&self) -> bool {
+        self.failure.is_none()
+    }
+
+    /// The summary, without the samples.
+    pub fn summary(&self) -> RunSummary {
+        RunSummary {
+            status: self.status.clone(),
+            failure_time_s: self.failure_time_s,
+            failure_message: self.failure.as_ref().map(|f| f.message.clone()),
+            sim_time_s: self.sim_time_s,
+            wall_time_s: self.wall_time_s,
+            real_time_factor: self.real_time_factor,
+            samples: self.samples.len(),
+            front_split: self.front_split,
+        }
+    }
+}
+
+/// Run `manoeuvre` on `plant`, which must be at the manoeuvre's initial
+/// condition; `vehicle_split` [-] is the drive split unless the manoeuvre
+/// overrides it.
+pub fn run<P: Plant + ?Sized>(
+    plant: &mut P,
+    manoeuvre: &Manoeuvre,
+    vehicle_split: f64,
+) -> RunResult {
+    run_with_progress(plant, manoeuvre, vehicle_split, |_| {})
+}
+
+/// [`run`], calling `progress` with the simulated time [s] at every sample.
+pub fn run_with_progress<P, F>(
+    plant: &mut P,
+    manoeuvre: &Manoeuvre,
+    vehicle_split: f64,
+    mut progress: F,
+) -> RunResult
+where
+    P: Plant + ?Sized,
+    F: FnMut(f64),
+{
+    let started = Instant::now();
+    let mut controls = Controls::new(manoeuvre, vehicle_split);
+    if let Some(cruise) =
+        plant.cruise_drive_torque(manoeuvre.initial.speed_mps, controls.front_split())
+    {
+        controls.start_cruising(cruise);
+    }
+    let steps = manoeuvre.control_steps();
+    let every = manoeuvre.output_every();
+    let dt = manoeuvre.control_period_s();
+    let expected = (steps / every)
+        .saturating_add(1)
+        .min(MAX_PREALLOCATED_SAMPLES);
+    let mut samples = Vec::with_capacity(usize::try_from(expected).unwrap_or(0));
+    let mut held = Inputs::default();
+    let mut failure = None;
+    let mut completed = 0.0;
+    for k in 0..=steps {
+        let t = manoeuvre.tick_time_s(k);
+        completed = t;
+        let obs = plant.observe();
+        if k % every == 0 {
+            samples.push(Sample {
+                t_s: t,
+                observation: obs,
+                inputs: held,
+                state: plant.symbolic_state(),
+            });
+            progress(t);
+        }
+        if k == steps {
+            break;
+        }
+        let inputs = controls.inputs(t, &obs);
+        if let Err(f) = plant.advance(&inputs, dt) {
+            failure = Some(f);
+            break;
+        }
+        held = inputs;
+    }
+    let wall_time_s = started.elapsed().as_secs_f64();
+    RunResult {
+        samples,
+        status: failure
+            .as_ref()
+            .map_or_else(|| STATUS_OK.to_string(), |f| f.status.clone()),
+        failure_time_s: failure.as_ref().map(|f| f.t_s),
+        failure,
+        sim_time_s: completed,
+        wall_time_s,
+        real_time_factor: (wall_time_s > 0.0).then(|| completed / wall_time_s),
+        front_split: controls.front_split(),
+    }
+}
+
+/// The Newton–Euler balances (eqs. 29–31) at every sample that carries a
+/// symbolic state, under the inputs the sample is under; `None` elsewhere.
+pub fn balances(model: &Model, samples: &[Sample]) -> Vec<Option<Balance>> {
+    samples
+        .iter()
+        .map(|s| {
+            s.state
+                .map(|state| balance::evaluate(model, &state, &s.inputs))
+        })
+        .collect()
+}
+
+/// Mean of `f(index, sample)` over the samples with t0_s ≤ t ≤ t1_s [s]
+/// where it is defined; `None` when there is none.
+pub fn window_mean(
+    samples: &[Sample],
+    t0_s: f64,
+    t1_s: f64,
+    f: impl Fn(usize, &Sample) -> Option<f64>,
+) -> Option<f64> {
+    let (sum, n) = samples
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.t_s >= t0_s && s.t_s <= t1_s)
+        .filter_map(|(i, s)| f(i, s))
+        .fold((0.0, 0usize), |(sum, n), x| (sum + x, n + 1));
+    (n > 0).then(|| sum / n as f64)
+}
