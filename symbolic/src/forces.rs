@@ -113,22 +113,31 @@ pub fn drag<S: Scalar>(m: &Model, r: &Rates<S>) -> V3<S> {
     scale(v, -speed * (0.5 * a.air_density * a.drag_area))
 }
 
+/// Fixed-point iterations of the quasi-static transfer: each shrinks the
+/// error by the load sensitivity of X times hG/w (≈ 0.03 here), so five
+/// leave it below 1e-7 of the first.
+pub const LOAD_ITERATIONS: usize = 5;
+
 /// Vertical loads: static, or static plus the quasi-static pitch balance of
 /// the whole machine, ΔZf = −[(ΣX − D) hG + D z_cp] / w with ΣX the
-/// longitudinal tire forces at static loads and D the drag.
+/// longitudinal tire forces at those same loads (fixed point) and D the drag.
 pub fn loads<S: Scalar>(m: &Model, q: &[S; N_DOF], pose: &Pose<S>, r: &Rates<S>) -> [S; 2] {
     let st = &m.static_loads;
     let stat = [S::from(st.rear), S::from(st.front)];
     match m.options.loads {
         LoadModel::Static => stat,
         LoadModel::QuasiStaticTransfer => {
-            let c = contacts(m, q, pose, r, stat);
-            let d = -drag(m, r)[0];
             let v = &m.vehicle;
-            let sum_x = c[0].forces.x + c[1].forces.x;
-            let transfer =
-                ((sum_x - d) * v.mass_centre_height() + d * v.aero.cp_height) / v.wheelbase();
-            [stat[0] + transfer, stat[1] - transfer]
+            let d = -drag(m, r)[0];
+            let mut z = stat;
+            for _ in 0..LOAD_ITERATIONS {
+                let c = contacts(m, q, pose, r, z);
+                let sum_x = c[0].forces.x + c[1].forces.x;
+                let transfer =
+                    ((sum_x - d) * v.mass_centre_height() + d * v.aero.cp_height) / v.wheelbase();
+                z = [stat[0] + transfer, stat[1] - transfer];
+            }
+            z
         }
     }
 }
