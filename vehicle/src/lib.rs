@@ -11,6 +11,8 @@
 
 pub mod error;
 pub mod inertia;
+pub mod multibody_spec;
+pub mod pacmc;
 pub mod scalar;
 pub mod spec;
 pub mod tire;

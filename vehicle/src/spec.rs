@@ -33,6 +33,10 @@ pub struct Vehicle {
     pub aero: Aero,
     pub tires: Axle<TireParams>,
     pub drive: Drive,
+    /// Multibody split, suspensions and tire extras (optional; only the
+    /// multibody model reads it).
+    #[serde(default)]
+    pub multibody: Option<crate::multibody_spec::MultibodySpec>,
 }
 
 /// Sharp-style geometry in the paper's notation (Fig. 1, paper-notes).

@@ -249,5 +249,8 @@ pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
     k.range("drive.front_split", v.drive.front_split, 0.0, 1.0)?;
     k.tire("tires.rear", &v.tires.rear)?;
     k.tire("tires.front", &v.tires.front)?;
+    if let Some(m) = &v.multibody {
+        crate::multibody_spec::validate(m, v, file)?;
+    }
     Ok(())
 }

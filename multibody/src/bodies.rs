@@ -1,0 +1,277 @@
+//! The mass split: the vehicle's two rigid frames cut into the multibody's
+//! bodies, with the main frame and the steering head as the remainders so
+//! that the totals stay exactly the vehicle's.
+//!
+//! - Rear frame (Mr, Gr, Ir about Gr in Σ2) = main frame + rider + swingarm +
+//!   rear wheel + engine flywheel.
+//! - Front frame (Mf, Gf, If about Gf in Σ4) = steering head (with the
+//!   stanchions and handlebar) + fork sliders + front wheel.
+//!
+//! The frames' inertias include their wheel as a rigid body (spin inertia
+//! included); the wheels' own inertia is diag(diametral, spin, diametral).
+//! The engine flywheel is a massless rotor (inertia diag(J/2, J, J/2), a thin
+//! disc) whose rigid part is likewise inside the rear frame's inertia; it is
+//! geared to the rear wheel by a joint coupling in [`crate::joints`].
+//!
+//! A remainder can come out physically impossible when the vehicle's frame
+//! inertia is too small for the parts it must contain (the default machine's
+//! front frame: an 11 kg wheel 0.31 m below Gf alone exceeds Ifx and Ify).
+//! Then the remainder is raised to the nearest valid tensor (principal
+//! moments at least [`MIN_PRINCIPAL_INERTIA`], triangle inequality) and the
+//! inertia added is reported as that frame's `excess`: the multibody frame
+//! is the vehicle's frame plus `excess`, nothing else changes.
+
+use vehicle::Vehicle;
+use vehicle::multibody_spec::MultibodySpec;
+
+use crate::error::BuildError;
+use crate::layout::Layout;
+use crate::linalg::{
+    M3, V3, add, diag, madd, mscale, msub, parallel_axis, rot_y, rotate_tensor, scale, sub,
+};
+
+/// Smallest principal moment a remainder body is given when the vehicle's
+/// frame inertia cannot contain its parts [kg m²].
+pub const MIN_PRINCIPAL_INERTIA: f64 = 0.01;
+
+/// One rigid body's mass properties, paper axes Σ2 at the static configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Part {
+    /// Mass [kg].
+    pub mass: f64,
+    /// Mass centre relative to A, paper axes [m].
+    pub centre: V3,
+    /// Inertia about the mass centre, paper axes [kg m²].
+    pub inertia: M3,
+}
+
+/// The multibody's bodies and what was added to make them physical.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Split {
+    /// Main frame (remainder of the rear frame; includes the rider unless
+    /// the rider is a body of its own).
+    pub main_frame: Part,
+    /// The rider, when a body of its own.
+    pub rider: Option<Part>,
+    /// Swingarm.
+    pub swingarm: Part,
+    /// Rear wheel.
+    pub rear_wheel: Part,
+    /// Engine flywheel rotor (massless), geared to the rear wheel.
+    pub flywheel: Option<Part>,
+    /// Steering head with stanchions and handlebar (remainder of the front frame).
+    pub steering_head: Part,
+    /// Fork sliders (unsprung).
+    pub sliders: Part,
+    /// Front wheel.
+    pub front_wheel: Part,
+    /// Inertia added to the rear frame to make its remainder physical [kg m²].
+    pub rear_excess: M3,
+    /// Inertia added to the front frame to make its remainder physical [kg m²].
+    pub front_excess: M3,
+}
+
+/// Mass, mass centre and inertia about that centre of a set of parts.
+pub fn combine(parts: &[Part]) -> Part {
+    let mass: f64 = parts.iter().map(|p| p.mass).sum();
+    let mut moment = [0.0; 3];
+    for p in parts {
+        moment = add(moment, scale(p.centre, p.mass));
+    }
+    let centre = scale(moment, 1.0 / mass);
+    let mut inertia = [[0.0; 3]; 3];
+    for p in parts {
+        inertia = madd(
+            inertia,
+            madd(p.inertia, parallel_axis(p.mass, sub(p.centre, centre))),
+        );
+    }
+    Part {
+        mass,
+        centre,
+        inertia,
+    }
+}
+
+/// The remainder of `total` once `parts` are taken out, and the inertia that
+/// had to be added to make it a physical body.
+fn remainder(total: Part, parts: &[Part], body: &str) -> Result<(Part, M3), BuildError> {
+    let taken: f64 = parts.iter().map(|p| p.mass).sum();
+    let mass = total.mass - taken;
+    if mass <= 0.0 {
+        return Err(BuildError::Split {
+            body: body.to_string(),
+            detail: format!("its parts weigh {taken} kg, the frame {} kg", total.mass),
+        });
+    }
+    let mut moment = scale(total.centre, total.mass);
+    for p in parts {
+        moment = sub(moment, scale(p.centre, p.mass));
+    }
+    let centre = scale(moment, 1.0 / mass);
+    let mut inertia = total.inertia;
+    for p in parts {
+        inertia = msub(
+            inertia,
+            madd(
+                p.inertia,
+                parallel_axis(p.mass, sub(p.centre, total.centre)),
+            ),
+        );
+    }
+    inertia = msub(inertia, parallel_axis(mass, sub(centre, total.centre)));
+    let valid = make_physical(inertia);
+    let excess = msub(valid, inertia);
+    Ok((
+        Part {
+            mass,
+            centre,
+            inertia: valid,
+        },
+        excess,
+    ))
+}
+
+/// The nearest physical inertia tensor above `m`: principal moments raised to
+/// at least [`MIN_PRINCIPAL_INERTIA`] and to the triangle inequality.
+fn make_physical(m: M3) -> M3 {
+    use rapier3d_f64::math::{MatExt, Matrix, Vector};
+    let mat = Matrix::from_cols(Vector::from(m[0]), Vector::from(m[1]), Vector::from(m[2]));
+    let eig = mat.symmetric_eigen();
+    let mut p = eig.eigenvalues.to_array();
+    let valid = |p: &[f64; 3]| {
+        p.iter().all(|&x| x >= MIN_PRINCIPAL_INERTIA)
+            && p[0] + p[1] >= p[2]
+            && p[1] + p[2] >= p[0]
+            && p[0] + p[2] >= p[1]
+    };
+    if valid(&p) {
+        return m;
+    }
+    for x in &mut p {
+        *x = x.max(MIN_PRINCIPAL_INERTIA);
+    }
+    // Raise the two smaller moments equally until they sum to the largest.
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| p[a].total_cmp(&p[b]));
+    let gap = p[order[2]] - p[order[0]] - p[order[1]];
+    if gap > 0.0 {
+        p[order[0]] += gap / 2.0;
+        p[order[1]] += gap / 2.0;
+    }
+    let v = eig.eigenvectors;
+    let cols = [v.x_axis, v.y_axis, v.z_axis];
+    let mut r = [[0.0; 3]; 3];
+    for (k, col) in cols.iter().enumerate() {
+        let c = col.to_array();
+        r = madd(r, mscale(outer(c, c), p[k]));
+    }
+    r
+}
+
+fn outer(a: V3, b: V3) -> M3 {
+    let mut r = [[0.0; 3]; 3];
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = a[i] * b[j];
+        }
+    }
+    r
+}
+
+/// The rear frame of the vehicle file as a [`Part`] (paper axes).
+pub fn rear_frame(v: &Vehicle, layout: &Layout) -> Part {
+    Part {
+        mass: v.rear_frame.mass,
+        centre: layout.gr,
+        inertia: v.rear_frame.inertia.matrix(),
+    }
+}
+
+/// The front frame of the vehicle file as a [`Part`], its Σ4 tensor turned
+/// into Σ2 axes (upright, straight: Σ4 = Σ2 rotated by ε about y).
+pub fn front_frame(v: &Vehicle, layout: &Layout) -> Part {
+    Part {
+        mass: v.front_frame.mass,
+        centre: layout.gf,
+        inertia: rotate_tensor(rot_y(layout.caster), v.front_frame.inertia.matrix()),
+    }
+}
+
+/// Cut the vehicle's frames into the multibody's bodies.
+pub fn split(v: &Vehicle, spec: &MultibodySpec, layout: &Layout) -> Result<Split, BuildError> {
+    let rider = Part {
+        mass: spec.rider.mass,
+        centre: layout.rider_centre,
+        inertia: spec.rider.inertia.matrix(),
+    };
+    let swingarm = Part {
+        mass: spec.swingarm.mass,
+        centre: layout.swingarm_centre,
+        inertia: spec.swingarm.inertia.matrix(),
+    };
+    let wr = &v.wheels.rear;
+    let rear_wheel = Part {
+        mass: wr.mass,
+        centre: layout.rear_axle,
+        inertia: diag(wr.diametral_inertia, wr.spin_inertia, wr.diametral_inertia),
+    };
+    let fw = &v.flywheels.rear;
+    let flywheel = (fw.inertia > 0.0 && fw.ratio != 0.0).then_some(Part {
+        mass: 0.0,
+        centre: layout.gr,
+        inertia: diag(fw.inertia / 2.0, fw.inertia, fw.inertia / 2.0),
+    });
+    let mut rear_parts = vec![rider, swingarm, rear_wheel];
+    rear_parts.extend(flywheel);
+    let rider_own = spec.rider.own_body;
+    let taken: Vec<Part> = if rider_own {
+        rear_parts.clone()
+    } else {
+        rear_parts[1..].to_vec()
+    };
+    let (main_frame, rear_excess) = remainder(rear_frame(v, layout), &taken, "main frame")?;
+
+    let wf = &v.wheels.front;
+    let front_wheel = Part {
+        mass: wf.mass,
+        centre: layout.front_axle,
+        inertia: diag(wf.diametral_inertia, wf.spin_inertia, wf.diametral_inertia),
+    };
+    let sliders = Part {
+        mass: spec.fork.slider_mass,
+        centre: layout.slider_centre,
+        inertia: rotate_tensor(rot_y(layout.caster), spec.fork.slider_inertia.matrix()),
+    };
+    let (steering_head, front_excess) = remainder(
+        front_frame(v, layout),
+        &[sliders, front_wheel],
+        "steering head",
+    )?;
+    Ok(Split {
+        main_frame,
+        rider: rider_own.then_some(rider),
+        swingarm,
+        rear_wheel,
+        flywheel,
+        steering_head,
+        sliders,
+        front_wheel,
+        rear_excess,
+        front_excess,
+    })
+}
+
+impl Split {
+    /// The bodies that make up the rear frame.
+    pub fn rear_parts(&self) -> Vec<Part> {
+        let mut p = vec![self.main_frame, self.swingarm, self.rear_wheel];
+        p.extend(self.rider);
+        p.extend(self.flywheel);
+        p
+    }
+    /// The bodies that make up the front frame.
+    pub fn front_parts(&self) -> Vec<Part> {
+        vec![self.steering_head, self.sliders, self.front_wheel]
+    }
+}

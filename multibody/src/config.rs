@@ -1,0 +1,152 @@
+//! How a run is set up: step, which physics are on, which tire law, the road.
+
+use serde::{Deserialize, Serialize};
+
+use crate::road::Road;
+
+/// Default integration step [s].
+pub const DEFAULT_STEP_S: f64 = 1e-3;
+/// Default number of rapier solver substeps per step [-]. Each substep
+/// re-evaluates the multibody dynamics, but the tire, suspension and damper
+/// forces are held over the whole step: with more than one substep those
+/// forces are no longer symplectic (measured: 100× the energy error of the
+/// same internal step taken as `dt_s`). Shorten `dt_s` instead.
+pub const DEFAULT_SUBSTEPS: usize = 1;
+/// Default |roll| beyond which the machine has capsized [rad] (as symbolic).
+pub const DEFAULT_CAPSIZE_ROLL_RAD: f64 = 1.2;
+/// Default time a wheel may stay off the road before the run stops [s].
+pub const DEFAULT_AIRBORNE_LIMIT_S: f64 = 0.05;
+/// Equivalence configuration: radial tire stiffness over the vehicle file's [-].
+pub const EQUIVALENT_RADIAL_STIFFNESS_SCALE: f64 = 20.0;
+/// Equivalence configuration: radial damping as a fraction of the critical
+/// damping of the static load's mass on the stiffened tire [-].
+pub const EQUIVALENT_RADIAL_DAMPING_RATIO: f64 = 0.5;
+
+/// Suspension joints free (springs, dampers, travel limits) or locked at
+/// their static sag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Suspension {
+    /// Springs, dampers and travel limits act.
+    #[default]
+    Free,
+    /// Pivot and fork are fixed joints at the static sag.
+    Locked,
+}
+
+/// Which tire law turns slips into forces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TireLaw {
+    /// The paper's law, `vehicle::tire::paper` (eqs. 18–25).
+    Paper,
+    /// The PAC-MC-style Magic Formula with combined-slip weighting,
+    /// `vehicle::pacmc::pacmc` (the Adams approach).
+    #[default]
+    PacMc,
+}
+
+/// Which vertical load the tire law is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TireLoads {
+    /// The radial spring-damper force at the contact (load transfer included).
+    #[default]
+    Dynamic,
+    /// The constant static loads `vehicle.static_loads()`, as the symbolic
+    /// model assumes; the radial spring still carries the machine.
+    Static,
+}
+
+/// Run configuration. Plain data: serialise it beside results.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// Integration step, at most this long [s].
+    pub dt_s: f64,
+    /// rapier solver substeps per step [-].
+    pub substeps: usize,
+    /// Suspension free or locked.
+    pub suspension: Suspension,
+    /// First-order tire relaxation (lengths from the vehicle file).
+    pub relaxation: bool,
+    /// Tire law of this run.
+    pub tire_law: TireLaw,
+    /// Tire forces on (off: a free machine, for conservation checks).
+    pub tires_enabled: bool,
+    /// Gravity on.
+    pub gravity: bool,
+    /// Aerodynamic drag on.
+    pub aero: bool,
+    /// Steering damper, suspension dampers and radial tire damping on.
+    pub dampers: bool,
+    /// The road surface and its friction.
+    pub road: Road,
+    /// The equivalence configuration with the symbolic model. When true it
+    /// forces: suspension locked, thin tires (crown radius 0 in the contact
+    /// geometry), radial stiffness × [`EQUIVALENT_RADIAL_STIFFNESS_SCALE`]
+    /// with [`EQUIVALENT_RADIAL_DAMPING_RATIO`] of critical damping,
+    /// relaxation off, the paper's tire law. `tire_loads` and
+    /// `drag_at_ground` stay as set ([`Config::equivalent`] sets both).
+    pub equivalent: bool,
+    /// Which vertical load the tire law is given.
+    pub tire_loads: TireLoads,
+    /// Apply the drag at the ground point below the centre of pressure (on
+    /// the main frame): same force and yaw moment, no pitch moment, so no
+    /// load transfer (the symbolic model's constant loads ignore it).
+    pub drag_at_ground: bool,
+    /// |roll| beyond which a run with tires stops as capsized [rad].
+    pub capsize_roll_rad: f64,
+    /// Time a wheel may stay off the road before a run stops [s].
+    pub airborne_limit_s: f64,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Self {
+            dt_s: DEFAULT_STEP_S,
+            substeps: DEFAULT_SUBSTEPS,
+            suspension: Suspension::Free,
+            relaxation: true,
+            tire_law: TireLaw::PacMc,
+            tires_enabled: true,
+            gravity: true,
+            aero: true,
+            dampers: true,
+            road: Road::default(),
+            equivalent: false,
+            tire_loads: TireLoads::Dynamic,
+            drag_at_ground: false,
+            capsize_roll_rad: DEFAULT_CAPSIZE_ROLL_RAD,
+            airborne_limit_s: DEFAULT_AIRBORNE_LIMIT_S,
+        }
+    }
+}
+
+impl Config {
+    /// The equivalence configuration: what the symbolic 7-DOF model assumes
+    /// (see the `equivalent` field), with constant static loads in the tire
+    /// law and the drag applied at the ground.
+    pub fn equivalent() -> Self {
+        Self {
+            equivalent: true,
+            suspension: Suspension::Locked,
+            relaxation: false,
+            tire_law: TireLaw::Paper,
+            tire_loads: TireLoads::Static,
+            drag_at_ground: true,
+            ..Self::default()
+        }
+    }
+
+    /// A free machine: tires, gravity, drag and dampers off.
+    pub fn free_flight() -> Self {
+        Self {
+            tires_enabled: false,
+            gravity: false,
+            aero: false,
+            dampers: false,
+            ..Self::default()
+        }
+    }
+}

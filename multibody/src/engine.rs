@@ -1,0 +1,164 @@
+//! The rapier world the machine runs on: f64, single-threaded, no sleeping,
+//! no colliders, multibody joints with rapier's default joint damping
+//! removed (engine-notes: it drains wheel spin and spoils gyroscopics).
+//!
+//! Public so that the physics checks can build small rigs (a gyroscope) on
+//! exactly the integration settings the machine uses.
+
+use rapier3d_f64::math::{Matrix, Vector};
+use rapier3d_f64::prelude::{
+    BroadPhaseBvh, CCDSolver, ColliderSet, GenericJoint, ImpulseJointSet, IntegrationParameters,
+    IslandManager, MassProperties, MultibodyJointHandle, MultibodyJointSet, NarrowPhase,
+    PhysicsPipeline, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SoftBodySet,
+};
+
+/// Mass properties of a body with its mass centre at its origin: the
+/// principal moments and frame from nalgebra's symmetric eigensolver (glam's
+/// closed form loses ~1e-3 kg m² on near-degenerate tensors).
+pub fn mass_properties(mass: f64, inertia: Matrix) -> MassProperties {
+    use rapier3d_f64::na;
+    let c = inertia.to_cols_array();
+    let m = na::Matrix3::from_column_slice(&c);
+    let eig = na::SymmetricEigen::new(m);
+    let mut v = eig.eigenvectors;
+    if v.determinant() < 0.0 {
+        v.column_mut(2).neg_mut();
+    }
+    let rot = na::UnitQuaternion::from_matrix(&v);
+    let q = rot.quaternion();
+    let rotation = rapier3d_f64::math::Rotation::from_xyzw(q.i, q.j, q.k, q.w);
+    let p = eig.eigenvalues;
+    MassProperties::with_principal_inertia_frame(
+        Vector::ZERO,
+        mass,
+        Vector::new(p[0].max(0.0), p[1].max(0.0), p[2].max(0.0)),
+        rotation,
+    )
+}
+
+/// Everything of the world that evolves; cloning it is a snapshot.
+#[derive(Clone, Default)]
+pub struct Sets {
+    /// Rigid bodies.
+    pub bodies: RigidBodySet,
+    /// Colliders (none: the tires do not use rapier's contacts).
+    pub colliders: ColliderSet,
+    /// Impulse joints (none in the machine; rigs may use them).
+    pub impulse_joints: ImpulseJointSet,
+    /// Multibody (reduced-coordinate) joints.
+    pub multibody_joints: MultibodyJointSet,
+    /// Island manager.
+    pub islands: IslandManager,
+    /// Broad phase.
+    pub broad_phase: BroadPhaseBvh,
+    /// Narrow phase.
+    pub narrow_phase: NarrowPhase,
+    /// Continuous collision detection (disabled).
+    pub ccd: CCDSolver,
+    /// Soft bodies (none).
+    pub soft_bodies: SoftBodySet,
+}
+
+/// A rapier world with the crate's integration settings.
+pub struct Engine {
+    /// The world's state.
+    pub sets: Sets,
+    pipeline: PhysicsPipeline,
+    params: IntegrationParameters,
+    /// Gravity, engine axes [m/s²].
+    pub gravity: Vector,
+}
+
+impl Engine {
+    /// An empty world with gravity `gravity` (engine axes) [m/s²] and
+    /// `substeps` solver substeps per step.
+    pub fn new(gravity: Vector, substeps: usize) -> Self {
+        let params = IntegrationParameters {
+            num_solver_iterations: substeps.max(1),
+            // No CCD: nothing collides.
+            max_ccd_substeps: 0,
+            ..IntegrationParameters::default()
+        };
+        Self {
+            sets: Sets::default(),
+            pipeline: PhysicsPipeline::new(),
+            params,
+            gravity,
+        }
+    }
+
+    /// Add a free rigid body with mass `mass` [kg] and inertia `inertia`
+    /// about its mass centre (engine axes) [kg m²], its origin at its mass
+    /// centre `centre` [m], axes aligned with the world's.
+    pub fn add_body(&mut self, mass: f64, centre: Vector, inertia: Matrix) -> RigidBodyHandle {
+        let rb = RigidBodyBuilder::dynamic()
+            .translation(centre)
+            .additional_mass_properties(mass_properties(mass, inertia))
+            .can_sleep(false)
+            .gyroscopic_forces_enabled(true)
+            .build();
+        let h = self.sets.bodies.insert(rb);
+        // Populate the mass properties now rather than at the first step.
+        self.sets.bodies[h].recompute_mass_properties_from_colliders(&self.sets.colliders);
+        h
+    }
+
+    /// Add a fixed body at `position` [m] (a rig's base).
+    pub fn add_fixed(&mut self, position: Vector) -> RigidBodyHandle {
+        let rb = RigidBodyBuilder::fixed().translation(position).build();
+        self.sets.bodies.insert(rb)
+    }
+
+    /// Join `child` to `parent` with a multibody (reduced-coordinate) joint.
+    pub fn attach(
+        &mut self,
+        parent: RigidBodyHandle,
+        child: RigidBodyHandle,
+        joint: impl Into<GenericJoint>,
+    ) -> Option<MultibodyJointHandle> {
+        self.sets
+            .multibody_joints
+            .insert(parent, child, joint, true)
+    }
+
+    /// Join `child` to `parent` with an impulse (constraint) joint.
+    pub fn attach_impulse(
+        &mut self,
+        parent: RigidBodyHandle,
+        child: RigidBodyHandle,
+        joint: impl Into<GenericJoint>,
+    ) {
+        self.sets.impulse_joints.insert(parent, child, joint, true);
+    }
+
+    /// Remove rapier's default damping from every multibody degree of freedom.
+    pub fn remove_joint_damping(&mut self) {
+        let handles: Vec<_> = self.sets.multibody_joints.iter().map(|(h, ..)| h).collect();
+        for h in handles {
+            if let Some((mb, _)) = self.sets.multibody_joints.get_mut(h) {
+                mb.damping_mut().fill(0.0);
+            }
+        }
+    }
+
+    /// Advance the world by `dt` [s] with the forces currently set on the bodies.
+    pub fn step(&mut self, dt: f64) {
+        self.params.dt = dt;
+        let s = &mut self.sets;
+        self.pipeline.step(
+            self.gravity,
+            &self.params,
+            &mut s.islands,
+            &mut s.broad_phase,
+            &mut s.narrow_phase,
+            &mut s.bodies,
+            &mut s.colliders,
+            &mut s.impulse_joints,
+            &mut s.multibody_joints,
+            &mut s.soft_bodies,
+            &mut s.ccd,
+            &(),
+            &(),
+        );
+    }
+}

@@ -1,0 +1,108 @@
+//! Why a machine cannot be built, and why a run stopped.
+
+use serde::{Deserialize, Serialize};
+
+/// Why [`crate::Machine::new`] refused a vehicle or a configuration.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BuildError {
+    /// The vehicle file has no `[multibody]` section.
+    #[error("vehicle `{vehicle}` has no [multibody] section (split, suspensions, tire extras)")]
+    MissingMultibody {
+        /// The vehicle's name.
+        vehicle: String,
+    },
+    /// The frames cannot be split into the multibody's bodies.
+    #[error("cannot split off the {body}: {detail}")]
+    Split {
+        /// The remainder body.
+        body: String,
+        /// What went wrong.
+        detail: String,
+    },
+    /// A configuration value breaks a rule.
+    #[error("config field `{field}` = {value}: {rule}")]
+    Config {
+        /// The field.
+        field: String,
+        /// Its value.
+        value: String,
+        /// The rule it breaks.
+        rule: String,
+    },
+}
+
+/// Why a run stopped early. The machine keeps the state it had before the
+/// failing interval; `t_s` is the time of the step that failed [s].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, thiserror::Error)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum Failure {
+    /// The state became non-finite or ran away past the divergence limits.
+    #[error("diverged at t = {t_s} s")]
+    Diverged {
+        /// Time of the failing step [s].
+        t_s: f64,
+    },
+    /// |roll| passed the capsize limit.
+    #[error("capsized at t = {t_s} s (roll {roll_rad} rad)")]
+    Capsized {
+        /// Time of the failing step [s].
+        t_s: f64,
+        /// Roll reached [rad].
+        roll_rad: f64,
+    },
+    /// A tire's slip left the range its law is valid for.
+    #[error("lost the {wheel} tire at t = {t_s} s (theoretical slip {sigma})")]
+    TireLost {
+        /// Time of the failing step [s].
+        t_s: f64,
+        /// `rear` or `front`.
+        wheel: String,
+        /// Theoretical slip reached [-].
+        sigma: f64,
+    },
+    /// A wheel lost contact with the road for longer than allowed.
+    #[error("the {wheel} wheel left the road at t = {t_s} s (airborne {airborne_s} s)")]
+    WheelLeftRoad {
+        /// Time of the failing step [s].
+        t_s: f64,
+        /// `rear` or `front`.
+        wheel: String,
+        /// Time off the road [s].
+        airborne_s: f64,
+    },
+    /// A suspension reached the end of its travel.
+    #[error("the {suspension} bottomed at t = {t_s} s (travel {travel_m} m)")]
+    SuspensionBottomed {
+        /// Time of the failing step [s].
+        t_s: f64,
+        /// `fork` or `swingarm`.
+        suspension: String,
+        /// Its travel [m].
+        travel_m: f64,
+    },
+}
+
+impl Failure {
+    /// Short status word: `diverged`, `capsized`, `tire_lost`,
+    /// `wheel_left_road`, `suspension_bottomed`.
+    pub fn status(&self) -> &'static str {
+        match self {
+            Failure::Diverged { .. } => "diverged",
+            Failure::Capsized { .. } => "capsized",
+            Failure::TireLost { .. } => "tire_lost",
+            Failure::WheelLeftRoad { .. } => "wheel_left_road",
+            Failure::SuspensionBottomed { .. } => "suspension_bottomed",
+        }
+    }
+
+    /// Time of the failing step [s].
+    pub fn time(&self) -> f64 {
+        match *self {
+            Failure::Diverged { t_s }
+            | Failure::Capsized { t_s, .. }
+            | Failure::TireLost { t_s, .. }
+            | Failure::WheelLeftRoad { t_s, .. }
+            | Failure::SuspensionBottomed { t_s, .. } => t_s,
+        }
+    }
+}

@@ -1,0 +1,266 @@
+//! The road: a parry shape (a half-space by default, or a height field) and
+//! friction scaling by region.
+//!
+//! [`Road`] is the plain, serialisable description (paper axes: x forward,
+//! y right, heights positive upwards); [`Ground`] is the built shape the
+//! contact search queries with vertical ray casts.
+
+use rapier3d_f64::math::{Pose, Rotation, Vector};
+use rapier3d_f64::parry::query::{Ray, RayCast};
+use rapier3d_f64::parry::shape::{HalfSpace, HeightField};
+use rapier3d_f64::parry::utils::Array2;
+use serde::{Deserialize, Serialize};
+
+use crate::axes::{UP, to_engine};
+
+/// Height above the probed point from which the vertical ray is cast [m].
+pub const PROBE_HEIGHT_M: f64 = 10.0;
+
+/// A road description.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Road {
+    /// The road's shape.
+    #[serde(default)]
+    pub surface: Surface,
+    /// Friction regions; the first that contains a point sets its scale,
+    /// elsewhere the scale is 1 (μ-split: two half-plane patches).
+    #[serde(default)]
+    pub friction: Vec<FrictionPatch>,
+}
+
+/// The road's shape.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Surface {
+    /// The plane z = 0.
+    #[default]
+    Flat,
+    /// A regular grid of heights; outside it the road is the plane z = 0.
+    HeightField(HeightGrid),
+}
+
+/// Heights on a regular grid, paper axes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HeightGrid {
+    /// x of the first grid line [m].
+    pub x0: f64,
+    /// y of the first grid line [m].
+    pub y0: f64,
+    /// Grid spacing along x [m].
+    pub dx: f64,
+    /// Grid spacing along y [m].
+    pub dy: f64,
+    /// `heights[i][j]`: height above z = 0 at (x0 + i dx, y0 + j dy), positive up [m].
+    pub heights: Vec<Vec<f64>>,
+}
+
+/// A rectangle of scaled friction, paper axes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionPatch {
+    /// Lower x bound [m].
+    pub x_min: f64,
+    /// Upper x bound [m].
+    pub x_max: f64,
+    /// Lower y bound [m].
+    pub y_min: f64,
+    /// Upper y bound [m].
+    pub y_max: f64,
+    /// Friction scale μ over the vehicle's tire data [-].
+    pub scale: f64,
+}
+
+impl Road {
+    /// Flat road with two friction levels split along the line y = `y_split`
+    /// (paper axes): `left` for y < y_split, `right` for y ≥ y_split [-].
+    pub fn mu_split(y_split: f64, left: f64, right: f64) -> Self {
+        let far = f64::MAX;
+        Self {
+            surface: Surface::Flat,
+            friction: vec![
+                FrictionPatch {
+                    x_min: -far,
+                    x_max: far,
+                    y_min: -far,
+                    y_max: y_split,
+                    scale: left,
+                },
+                FrictionPatch {
+                    x_min: -far,
+                    x_max: far,
+                    y_min: y_split,
+                    y_max: far,
+                    scale: right,
+                },
+            ],
+        }
+    }
+
+    /// Friction scale at paper (x, y) [-].
+    pub fn friction_scale(&self, x: f64, y: f64) -> f64 {
+        self.friction
+            .iter()
+            .find(|p| x >= p.x_min && x < p.x_max && y >= p.y_min && y < p.y_max)
+            .map_or(1.0, |p| p.scale)
+    }
+
+    /// Check the description; the first problem is returned as (field, value, rule).
+    pub fn check(&self) -> Result<(), (String, f64, String)> {
+        for (i, p) in self.friction.iter().enumerate() {
+            if !(p.scale.is_finite() && p.scale > 0.0) {
+                return Err((
+                    format!("road.friction[{i}].scale"),
+                    p.scale,
+                    "must be positive".into(),
+                ));
+            }
+        }
+        if let Surface::HeightField(g) = &self.surface {
+            let rows = g.heights.len();
+            let cols = g.heights.first().map_or(0, Vec::len);
+            if rows < 2 || cols < 2 || g.heights.iter().any(|r| r.len() != cols) {
+                return Err((
+                    "road.surface.heights".into(),
+                    rows as f64,
+                    "must be a rectangular grid of at least 2 × 2".into(),
+                ));
+            }
+            for (name, v) in [("dx", g.dx), ("dy", g.dy)] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err((format!("road.surface.{name}"), v, "must be positive".into()));
+                }
+            }
+            if g.heights.iter().flatten().any(|h| !h.is_finite()) {
+                return Err((
+                    "road.surface.heights".into(),
+                    f64::NAN,
+                    "must be finite".into(),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The road's local tangent plane at a probed point (engine axes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plane {
+    /// A point of the road [m].
+    pub point: Vector,
+    /// Unit normal, out of the road (upwards) [-].
+    pub normal: Vector,
+}
+
+/// The built road shape.
+#[derive(Debug, Clone)]
+pub struct Ground {
+    flat: HalfSpace,
+    field: Option<(HeightField, Pose)>,
+}
+
+impl Ground {
+    /// Build the shape of a road description.
+    pub fn new(road: &Road) -> Self {
+        let field = match &road.surface {
+            Surface::Flat => None,
+            Surface::HeightField(g) => {
+                let nx = g.heights.len();
+                let ny = g.heights[0].len();
+                let ex = g.dx * (nx - 1) as f64;
+                let ey = g.dy * (ny - 1) as f64;
+                // parry's field is y-up with rows along z and columns along x:
+                // a quarter turn about x takes its y to the engine's up and its
+                // z to the engine's −y, i.e. the paper's +y.
+                let heights = Array2::from_fn(ny, nx, |r, c| g.heights[c][r]);
+                let shape = HeightField::new(heights, Vector::new(ex, 1.0, ey));
+                let centre = to_engine([g.x0 + ex / 2.0, g.y0 + ey / 2.0, 0.0]);
+                let rot = Rotation::from_rotation_x(std::f64::consts::FRAC_PI_2);
+                Some((shape, Pose::from_parts(centre, rot)))
+            }
+        };
+        Self {
+            flat: HalfSpace::new(UP),
+            field,
+        }
+    }
+
+    /// The tangent plane of the road vertically below (or above) the engine
+    /// point `p`, found by a downward ray cast.
+    pub fn probe(&self, p: Vector) -> Plane {
+        let origin = Vector::new(p.x, p.y, p.z + PROBE_HEIGHT_M);
+        let ray = Ray::new(origin, -UP);
+        let max = f64::MAX;
+        if let Some((shape, pose)) = &self.field
+            && let Some(hit) = shape.cast_ray_and_get_normal(pose, &ray, max, true)
+        {
+            return Plane {
+                point: ray.point_at(hit.time_of_impact),
+                normal: hit.normal.normalize(),
+            };
+        }
+        let hit = self
+            .flat
+            .cast_ray_and_get_normal(&Pose::IDENTITY, &ray, max, true);
+        match hit {
+            Some(h) => Plane {
+                point: ray.point_at(h.time_of_impact),
+                normal: UP,
+            },
+            // The point is more than PROBE_HEIGHT_M below the plane.
+            None => Plane {
+                point: Vector::new(p.x, p.y, 0.0),
+                normal: UP,
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flat_probe_is_the_plane() {
+        let g = Ground::new(&Road::default());
+        let pl = g.probe(Vector::new(3.0, -2.0, 0.4));
+        assert!((pl.point - Vector::new(3.0, -2.0, 0.0)).length() < 1e-12);
+        assert_eq!(pl.normal, UP);
+    }
+
+    #[test]
+    fn height_field_follows_its_grid_in_paper_axes() {
+        // A ramp rising 0.1 m per metre along paper +y, flat along x.
+        let heights: Vec<Vec<f64>> = (0..5)
+            .map(|_| (0..5).map(|j| 0.1 * j as f64).collect())
+            .collect();
+        let road = Road {
+            surface: Surface::HeightField(HeightGrid {
+                x0: 0.0,
+                y0: 0.0,
+                dx: 1.0,
+                dy: 1.0,
+                heights,
+            }),
+            friction: vec![],
+        };
+        let g = Ground::new(&road);
+        // paper (2, 2.5) is engine (2, -2.5)
+        let pl = g.probe(to_engine([2.0, 2.5, 0.0]));
+        assert!((pl.point.z - 0.25).abs() < 1e-9, "{:?}", pl.point);
+        // rising to the paper's right (engine -y): the normal leans to engine +y
+        assert!(pl.normal.y > 0.0 && pl.normal.z > 0.9, "{:?}", pl.normal);
+        // off the grid: the plane z = 0
+        let off = g.probe(to_engine([-3.0, 1.0, 0.0]));
+        assert!(off.point.z.abs() < 1e-12);
+    }
+
+    #[test]
+    fn mu_split_scales_by_side() {
+        let r = Road::mu_split(0.0, 0.3, 1.0);
+        assert_eq!(r.friction_scale(5.0, -1.0), 0.3);
+        assert_eq!(r.friction_scale(5.0, 1.0), 1.0);
+        assert!(r.check().is_ok());
+    }
+}
