@@ -12,7 +12,11 @@ use symbolic::{Model, Options};
 use vehicle::Vehicle;
 
 fn model() -> Model {
-    let v = Vehicle::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/vehicles/paper_awd.toml")).unwrap();
+    let v = Vehicle::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/fixtures/vehicles/paper_awd.toml"
+    ))
+    .unwrap();
     Model::new(&v, Options::default())
 }
 
@@ -32,7 +36,10 @@ fn check_stop(m: &Manoeuvre, status: &str) -> f64 {
     assert!(t > 0.0 && t < m.duration_s);
     // Everything up to the failure is kept, nothing after it.
     let last = r.samples.last().unwrap().t_s;
-    assert!(last <= t && t - last <= 1.0 / m.output_rate_hz + 1e-9, "last sample {last}, failure {t}");
+    assert!(
+        last <= t && t - last <= 1.0 / m.output_rate_hz + 1e-9,
+        "last sample {last}, failure {t}"
+    );
     assert!(r.samples.iter().all(|s| s.observation.roll.is_finite()));
     t
 }
@@ -40,26 +47,44 @@ fn check_stop(m: &Manoeuvre, status: &str) -> f64 {
 #[test]
 fn a_large_steering_torque_capsizes_the_machine() {
     // Steering torque held to the right: the machine leans left and falls.
-    let t = check_stop(&manoeuvre("tau_steer = { kind = \"step\", t_s = 0.5, before = 0.0, after = 40.0 }", 10.0), "capsized");
+    let t = check_stop(
+        &manoeuvre(
+            "tau_steer = { kind = \"step\", t_s = 0.5, before = 0.0, after = 40.0 }",
+            10.0,
+        ),
+        "capsized",
+    );
     assert!(t < 5.0);
 }
 
 #[test]
 fn a_non_finite_input_diverges() {
-    let m = manoeuvre("tau_rear = { kind = \"table\", t_s = [0.0, 1.0, 1.01, 9.0], value = [0.0, 0.0, 1e308, 1e308] }", 15.0);
+    let m = manoeuvre(
+        "tau_rear = { kind = \"table\", t_s = [0.0, 1.0, 1.01, 9.0], value = [0.0, 0.0, 1e308, 1e308] }",
+        15.0,
+    );
     check_stop(&m, "diverged");
 }
 
 #[test]
 fn a_burnout_loses_the_rear_tire() {
     // 1500 N m at the rear wheel spins it up past the law's slip range.
-    check_stop(&manoeuvre("tau_rear = { kind = \"step\", t_s = 1.0, before = 0.0, after = 1500.0 }", 15.0), "tire_lost");
+    check_stop(
+        &manoeuvre(
+            "tau_rear = { kind = \"step\", t_s = 1.0, before = 0.0, after = 1500.0 }",
+            15.0,
+        ),
+        "tire_lost",
+    );
 }
 
 #[test]
 fn a_quiet_run_completes() {
     let model = model();
-    let m = manoeuvre("tau_steer = { kind = \"pulse\", t0_s = 1.0, width_s = 0.2, amplitude = 1.0 }", 15.0);
+    let m = manoeuvre(
+        "tau_steer = { kind = \"pulse\", t0_s = 1.0, width_s = 0.2, amplitude = 1.0 }",
+        15.0,
+    );
     let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
     let r = run(&mut plant, &m, 0.0);
     assert_eq!(r.status, STATUS_OK);

@@ -12,12 +12,19 @@
 
 #![warn(missing_docs)]
 
+pub mod awd;
+pub mod comparison;
 pub mod controls;
+pub mod figures;
 pub mod manoeuvre;
+pub mod mcap_log;
 pub mod modal_report;
+pub mod multibody_plant;
 pub mod output;
 pub mod plant;
 pub mod profile;
+pub mod regress;
+pub mod report;
 pub mod rider;
 pub mod run;
 pub mod steady_turn;

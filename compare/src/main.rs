@@ -9,7 +9,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context as _, Result, bail};
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use symbolic::sim::SimConfig;
 use symbolic::trim::TrimTarget;
@@ -17,19 +17,22 @@ use symbolic::{Model, Options, linearize, trim};
 use vehicle::Vehicle;
 
 use compare::modal_report::{ModalReport, SpeedModes};
+use compare::multibody_plant::MultibodyPlant;
 use compare::output::{self, SUMMARY_FILE};
 use compare::plant::symbolic_plant;
 use compare::run::{self, RunSummary};
 use compare::steady_turn::{self, REPORT_FILE, RUN_DIR};
 use compare::trim_report::TrimReport;
 use compare::{Manoeuvre, RunResult};
+use compare::{regress, report};
 
 /// The vehicle used when `--vehicle` is not given, relative to the repository root.
 const DEFAULT_VEHICLE: &str = "fixtures/vehicles/paper_awd.toml";
 /// The output directory of `reproduce` when `--out` is not given.
 const DEFAULT_OUT: &str = "out";
-/// Message of `--model multibody` until that model exists.
-const MULTIBODY_MISSING: &str = "multibody model not built yet";
+
+/// Subdirectory of `reproduce`'s output holding the steady-turn verification.
+const VERIFICATION_DIR: &str = "verification";
 
 #[derive(Debug, Parser)]
 #[command(
@@ -52,6 +55,10 @@ enum Command {
     Simulate(SimulateArgs),
     /// The paper's Sec. VII steady-turn verification: trim, 30 s closed-loop run, balances.
     Reproduce(ReproduceArgs),
+    /// Run one manoeuvre (or sweep) on every model and report the comparison.
+    Compare(CompareArgs),
+    /// Run the paper suite and compare every metric with fixtures/golden/.
+    Regress(RegressArgs),
 }
 
 #[derive(Debug, Args)]
@@ -91,7 +98,7 @@ struct LinearizeArgs {
 enum ModelKind {
     /// The paper's 7-DOF Lagrangian model.
     Symbolic,
-    /// The multibody model (not built yet).
+    /// The rapier3d-f64 multibody reference machine.
     Multibody,
 }
 
@@ -121,6 +128,30 @@ struct SimulateArgs {
     /// Print the summary as one compact JSON line and show no progress bar.
     #[arg(long)]
     json: bool,
+    /// Multibody only: the equivalence configuration (suspension locked,
+    /// stiff thin tires, no relaxation, the paper's tire law at static loads).
+    #[arg(long)]
+    equivalent: bool,
+}
+
+#[derive(Debug, Args)]
+struct CompareArgs {
+    /// Manoeuvre file (TOML; a plain manoeuvre or a split sweep).
+    #[arg(long)]
+    manoeuvre: PathBuf,
+    /// Vehicle file (TOML).
+    #[arg(long, default_value = DEFAULT_VEHICLE)]
+    vehicle: PathBuf,
+    /// Output directory, created if missing.
+    #[arg(long)]
+    out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+struct RegressArgs {
+    /// Rewrite the golden files from this run instead of checking them.
+    #[arg(long)]
+    bless: bool,
 }
 
 #[derive(Debug, Args)]
@@ -157,6 +188,8 @@ fn main() -> ExitCode {
         Command::Linearize(a) => cmd_linearize(&a),
         Command::Simulate(a) => cmd_simulate(&a),
         Command::Reproduce(a) => cmd_reproduce(&a),
+        Command::Compare(a) => cmd_compare(&a),
+        Command::Regress(a) => cmd_regress(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -307,15 +340,41 @@ fn run_symbolic(model: &Model, manoeuvre: &Manoeuvre, hide_progress: bool) -> Ru
     result
 }
 
+fn run_multibody(
+    vehicle: &Vehicle,
+    manoeuvre: &Manoeuvre,
+    equivalent: bool,
+    hide_progress: bool,
+) -> Result<RunResult> {
+    let config = if equivalent {
+        multibody::Config::equivalent()
+    } else {
+        multibody::Config::default()
+    };
+    let mut plant = MultibodyPlant::new(vehicle, &config, &manoeuvre.initial)?;
+    let bar = progress_bar(manoeuvre, hide_progress);
+    let result = run::run_with_progress(&mut plant, manoeuvre, vehicle.drive.front_split, |_| {
+        bar.inc(1)
+    });
+    bar.finish_and_clear();
+    Ok(result)
+}
+
 fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     let vehicle = load_vehicle(&a.vehicle)?;
     let manoeuvre = Manoeuvre::from_file(&a.manoeuvre)?;
-    if a.model == ModelKind::Multibody {
-        bail!(MULTIBODY_MISSING);
+    if a.equivalent && a.model != ModelKind::Multibody {
+        bail!("--equivalent applies to --model multibody only");
     }
     output::prepare_dir(&a.out)?;
-    let model = Model::new(&vehicle, Options::default());
-    let result = run_symbolic(&model, &manoeuvre, a.json);
+    let result = match a.model {
+        ModelKind::Symbolic => run_symbolic(
+            &Model::new(&vehicle, Options::default()),
+            &manoeuvre,
+            a.json,
+        ),
+        ModelKind::Multibody => run_multibody(&vehicle, &manoeuvre, a.equivalent, a.json)?,
+    };
     let csv = output::write_timeseries(&a.out, &result.samples, None)?;
     let summary = SimulateSummary {
         model: a.model.name(),
@@ -329,12 +388,80 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     print_json(&summary, a.json)
 }
 
+/// Run a suite with one progress bar per job (hidden off a terminal),
+/// write its outputs if asked, and print its summary table.
+fn run_suite(cfg: report::SuiteConfig, out: Option<&Path>) -> Result<report::SuiteRun> {
+    let suite = report::Suite::load(cfg)?;
+    if let Some(o) = out {
+        output::prepare_dir(o)?;
+    }
+    let jobs = suite.jobs();
+    let mp = MultiProgress::new();
+    if !std::io::stderr().is_terminal() {
+        mp.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    let style = ProgressStyle::with_template("{msg:32} [{bar:30}] {percent:>3}%")
+        .unwrap_or_else(|_| ProgressStyle::default_bar());
+    let bars: Vec<ProgressBar> = jobs
+        .iter()
+        .map(|j| {
+            let b = mp.add(ProgressBar::new(j.expected_samples()));
+            b.set_style(style.clone());
+            b.set_message(j.label());
+            b
+        })
+        .collect();
+    let started = std::time::Instant::now();
+    let mut run = suite.run(&|i, _t_s| bars[i].inc(1));
+    bars.iter().for_each(ProgressBar::finish_and_clear);
+    if let Some(o) = out {
+        report::write_outputs(&mut run, o)?;
+    }
+    print!("{}", report::summary_table(&run.summary));
+    eprintln!("suite finished in {:.1} s", started.elapsed().as_secs_f64());
+    Ok(run)
+}
+
+fn cmd_compare(a: &CompareArgs) -> Result<()> {
+    run_suite(
+        report::SuiteConfig::single(&a.vehicle, &a.manoeuvre),
+        Some(&a.out),
+    )?;
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
+fn cmd_regress(a: &RegressArgs) -> Result<()> {
+    let run = run_suite(report::SuiteConfig::paper(Path::new(".")), None)?;
+    let dir = Path::new(regress::GOLDEN_DIR);
+    if a.bless {
+        for p in regress::bless(&run.summary, dir)? {
+            println!("wrote {}", p.display());
+        }
+        return Ok(());
+    }
+    let r = regress::check(&run.summary, dir)?;
+    print!("{}", r.markdown());
+    if !r.passed() {
+        bail!("regression against {}", dir.display());
+    }
+    Ok(())
+}
+
+/// The main job: every manoeuvre of the paper suite on every model, the
+/// figures, report.md and summary.json in DIR; the Sec. VII steady-turn
+/// verification (trim + closed-loop balances against the paper) in
+/// DIR/verification.
 fn cmd_reproduce(a: &ReproduceArgs) -> Result<()> {
     let vehicle = load_vehicle(&a.vehicle)?;
     let manoeuvre_file = Path::new(steady_turn::MANOEUVRE_FILE);
     let manoeuvre = Manoeuvre::from_file(manoeuvre_file)?;
-    let run_dir = a.out.join(RUN_DIR);
-    output::prepare_dir(&a.out)?;
+    let mut cfg = report::SuiteConfig::paper(Path::new("."));
+    cfg.vehicle_file = a.vehicle.clone();
+    let suite = run_suite(cfg, Some(&a.out))?;
+    let verification = a.out.join(VERIFICATION_DIR);
+    let run_dir = verification.join(RUN_DIR);
+    output::prepare_dir(&verification)?;
     output::prepare_dir(&run_dir)?;
     let model = Model::new(&vehicle, Options::default());
     let bar = progress_bar(&manoeuvre, false);
@@ -347,15 +474,37 @@ fn cmd_reproduce(a: &ReproduceArgs) -> Result<()> {
         &manoeuvre_file.display().to_string(),
         &manoeuvre,
     );
-    output::write_json(&a.out.join(SUMMARY_FILE), &summary)?;
+    output::write_json(&verification.join(SUMMARY_FILE), &summary)?;
     output::write_atomic(
-        &a.out.join(REPORT_FILE),
+        &verification.join(REPORT_FILE),
         steady_turn::report_markdown(&summary).as_bytes(),
     )?;
     print!("{}", steady_turn::summary_table(&summary));
     println!("wrote {}", a.out.display());
     if let Some(f) = &v.run.failure {
         bail!("the steady-turn run did not complete: {f}");
+    }
+    let failed: Vec<String> = suite
+        .summary
+        .manoeuvres
+        .iter()
+        .flat_map(|m| {
+            m.cases
+                .iter()
+                .filter(|c| c.status != run::STATUS_OK)
+                .map(move |c| {
+                    format!(
+                        "{} {} ({} at {:?} s)",
+                        m.name, c.model, c.status, c.failure_time_s
+                    )
+                })
+        })
+        .collect();
+    if !failed.is_empty() {
+        eprintln!(
+            "runs that did not complete (see the report): {}",
+            failed.join(", ")
+        );
     }
     Ok(())
 }

@@ -149,22 +149,54 @@ fn simulate_with_bad_vehicle_names_the_field() {
 }
 
 #[test]
-fn simulate_multibody_is_not_built_yet() {
+fn simulate_multibody_writes_the_same_columns_as_symbolic() {
     let s = Scratch::new("cli-multibody");
-    let out = s.path().join("out");
-    let m = fixture("manoeuvres/steady_turn.toml");
+    let man = s.path().join("short.toml");
+    std::fs::write(
+        &man,
+        "name = \"short\"\ndescription = \"2 s straight\"\nduration_s = 2.0\noutput_rate_hz = 10.0\ncontrol_rate_hz = 100.0\n[initial]\nspeed_mps = 15.0\n[rider.speed]\ntarget = { kind = \"constant\", value = 15.0 }\n",
+    )
+    .unwrap();
+    let mut headers = vec![];
+    for (model, extra) in [
+        ("symbolic", None),
+        ("multibody", None),
+        ("multibody", Some("--equivalent")),
+    ] {
+        let out = s.path().join(format!("{model}{}", extra.unwrap_or("")));
+        let mut args = vec![
+            "simulate",
+            "--model",
+            model,
+            "--manoeuvre",
+            path_str(&man),
+            "--out",
+            path_str(&out),
+            "--json",
+        ];
+        args.extend(extra);
+        let o = awd(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let summary: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+        assert_eq!(summary["status"], "ok");
+        let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+        assert_eq!(csv.lines().count(), 22, "header + 21 samples");
+        headers.push(csv.lines().next().unwrap().to_string());
+    }
+    assert_eq!(headers[0], headers[1]);
+    let out = s.path().join("bad");
     let o = awd(&[
         "simulate",
         "--model",
-        "multibody",
+        "symbolic",
+        "--equivalent",
         "--manoeuvre",
-        path_str(&m),
+        path_str(&man),
         "--out",
         path_str(&out),
     ]);
-    assert!(!o.status.success());
     assert!(
-        stderr(&o).contains("multibody model not built yet"),
+        !o.status.success() && stderr(&o).contains("--equivalent"),
         "{}",
         stderr(&o)
     );
@@ -174,7 +206,7 @@ fn simulate_multibody_is_not_built_yet() {
         "--model",
         "adams",
         "--manoeuvre",
-        path_str(&m),
+        path_str(&man),
         "--out",
         path_str(&out),
     ]);
@@ -410,16 +442,24 @@ fn simulate_steady_turn_writes_csv_and_summary_deterministically() {
 }
 
 #[test]
-fn reproduce_writes_the_steady_turn_report() {
+fn reproduce_writes_the_suite_and_the_steady_turn_verification() {
     let s = Scratch::new("cli-reproduce");
     let out = s.path().join("out");
     let o = awd(&["reproduce", "--out", path_str(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("traction power"));
-    assert!(out.join("steady_turn").join("timeseries.csv").is_file());
-    assert!(out.join("report.md").is_file());
+    // The suite's report and summary at the top, every model's runs listed.
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    for model in ["symbolic", "multibody_equivalent", "multibody"] {
+        assert!(report.contains(model), "report lacks {model}");
+    }
+    assert!(out.join("summary.json").is_file());
+    // The Sec. VII verification in its own directory.
+    let ver = out.join("verification");
+    assert!(ver.join("steady_turn").join("timeseries.csv").is_file());
+    assert!(ver.join("report.md").is_file());
     let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(ver.join("summary.json")).unwrap()).unwrap();
     assert_eq!(v["run"]["status"], "ok");
     assert_eq!(v["paper"]["traction_power_w"], 1446.0);
     for k in ["force_n", "moment_nm"] {
@@ -435,7 +475,7 @@ fn reproduce_writes_the_steady_turn_report() {
                 .unwrap()
         );
     }
-    let csv = std::fs::read_to_string(out.join("steady_turn").join("timeseries.csv")).unwrap();
+    let csv = std::fs::read_to_string(ver.join("steady_turn").join("timeseries.csv")).unwrap();
     assert!(
         csv.lines()
             .next()

@@ -1,0 +1,134 @@
+//! The multibody model as a [`Plant`]: its observation mapped onto the
+//! common signal struct, its failures onto run statuses.
+
+use symbolic::sim::{Observation, WheelSignals};
+use symbolic::trim::{self, TrimTarget};
+use symbolic::{Inputs, Model, Options};
+use vehicle::Vehicle;
+
+use crate::manoeuvre::Initial;
+use crate::plant::{Plant, RunFailure};
+
+/// Why a multibody plant could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum MultibodyPlantError {
+    /// The machine could not be built from the vehicle file.
+    #[error("cannot build the multibody machine: {0}")]
+    Build(#[from] multibody::BuildError),
+    /// The manoeuvre starts in a way the multibody set-up cannot reproduce.
+    #[error(
+        "manoeuvre field `initial.{field}` = {value}: the multibody model starts straight and upright only"
+    )]
+    Initial {
+        /// The field of `[initial]`.
+        field: &'static str,
+        /// Its value [rad or rad/s].
+        value: f64,
+    },
+}
+
+/// A multibody machine driven by a run, with the drive torque a cruising
+/// rider holds at the start.
+pub struct MultibodyPlant {
+    machine: multibody::Machine,
+    cruise_nm: Option<f64>,
+}
+
+impl MultibodyPlant {
+    /// Build the machine for `vehicle` under `config` at the manoeuvre's
+    /// running start. The cruising torque is the symbolic model's straight-
+    /// running trim of the same vehicle: the rider's knowledge, the same for
+    /// both models, so identical manoeuvres start from identical inputs.
+    pub fn new(
+        vehicle: &Vehicle,
+        config: &multibody::Config,
+        initial: &Initial,
+    ) -> Result<Self, MultibodyPlantError> {
+        for (field, value) in [
+            ("roll_rad", initial.roll_rad),
+            ("steer_rad", initial.steer_rad),
+            ("yaw_rate_radps", initial.yaw_rate_radps),
+        ] {
+            if value != 0.0 {
+                return Err(MultibodyPlantError::Initial { field, value });
+            }
+        }
+        let mut machine = multibody::Machine::new(vehicle, config)?;
+        machine.set_straight_running(initial.speed_mps);
+        let model = Model::new(vehicle, Options::default());
+        let target = TrimTarget {
+            speed: initial.speed_mps,
+            yaw_rate: 0.0,
+            front_split: vehicle.drive.front_split,
+        };
+        let cruise_nm = trim::solve(&model, &target)
+            .ok()
+            .map(|t| t.inputs.tau_rear + t.inputs.tau_front);
+        Ok(Self { machine, cruise_nm })
+    }
+
+    /// The machine, for its extra signals.
+    pub fn machine(&self) -> &multibody::Machine {
+        &self.machine
+    }
+}
+
+fn wheel(w: &multibody::WheelSignals) -> WheelSignals {
+    WheelSignals {
+        lambda: w.lambda,
+        alpha: w.alpha,
+        camber: w.camber,
+        sigma: w.sigma,
+        fx: w.fx,
+        fy: w.fy,
+        fz: w.fz,
+        mx: w.mx,
+        mz: w.mz,
+        spin_rate: w.spin_rate,
+    }
+}
+
+/// The common signals of a multibody observation.
+pub fn common_observation(o: &multibody::Observation) -> Observation {
+    Observation {
+        t: o.t,
+        x: o.x,
+        y: o.y,
+        yaw: o.yaw,
+        roll: o.roll,
+        steer: o.steer,
+        speed: o.speed,
+        u: o.u,
+        v: o.v,
+        yaw_rate: o.yaw_rate,
+        roll_rate: o.roll_rate,
+        steer_rate: o.steer_rate,
+        rear: wheel(&o.rear),
+        front: wheel(&o.front),
+        drive_power: o.drive_power,
+    }
+}
+
+impl Plant for MultibodyPlant {
+    fn observe(&self) -> Observation {
+        common_observation(&self.machine.observe())
+    }
+
+    fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {
+        let u = multibody::Inputs {
+            tau_rear: inputs.tau_rear,
+            tau_front: inputs.tau_front,
+            tau_steer: inputs.tau_steer,
+        };
+        self.machine.advance(&u, dt).map_err(|f| RunFailure {
+            status: f.status().to_string(),
+            t_s: f.time(),
+            message: f.to_string(),
+        })
+    }
+
+    fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {
+        let _ = (speed_mps, front_split);
+        self.cruise_nm
+    }
+}
