@@ -375,7 +375,7 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
         ),
         ModelKind::Multibody => run_multibody(&vehicle, &manoeuvre, a.equivalent, a.json)?,
     };
-    let csv = output::write_timeseries(&a.out, &result.samples, None)?;
+    let csv = output::write_run_timeseries(&a.out, &result, None)?;
     let summary = SimulateSummary {
         model: a.model.name(),
         vehicle_file: a.vehicle.display().to_string(),

@@ -9,6 +9,29 @@ use vehicle::Vehicle;
 use crate::manoeuvre::Initial;
 use crate::plant::{Plant, RunFailure};
 
+/// The multibody's own signals in `timeseries.csv`, after the common columns:
+/// pitch, heave, suspension travel, dynamic radial loads, tire deflections,
+/// contact positions (paper axes, inertial) and the road friction under each tire.
+pub const EXTRA_COLUMNS: [&str; 17] = [
+    "pitch_rad",
+    "pitch_rate_radps",
+    "height_m",
+    "fork_travel_m",
+    "swingarm_travel_m",
+    "rear_fz_radial_n",
+    "front_fz_radial_n",
+    "rear_deflection_m",
+    "front_deflection_m",
+    "rear_contact_x_m",
+    "rear_contact_y_m",
+    "rear_contact_z_m",
+    "front_contact_x_m",
+    "front_contact_y_m",
+    "front_contact_z_m",
+    "rear_mu",
+    "front_mu",
+];
+
 /// Why a multibody plant could not be set up.
 #[derive(Debug, thiserror::Error)]
 pub enum MultibodyPlantError {
@@ -125,6 +148,34 @@ impl Plant for MultibodyPlant {
             t_s: f.time(),
             message: f.to_string(),
         })
+    }
+
+    fn extra_columns(&self) -> Vec<&'static str> {
+        EXTRA_COLUMNS.to_vec()
+    }
+
+    fn extra_signals(&self) -> Vec<f64> {
+        let o = self.machine.observe();
+        let (r, f) = (&o.rear, &o.front);
+        vec![
+            o.pitch,
+            o.pitch_rate,
+            o.height,
+            o.fork_travel,
+            o.swingarm_travel,
+            r.fz_radial,
+            f.fz_radial,
+            r.deflection,
+            f.deflection,
+            r.contact[0],
+            r.contact[1],
+            r.contact[2],
+            f.contact[0],
+            f.contact[1],
+            f.contact[2],
+            r.mu,
+            f.mu,
+        ]
     }
 
     fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {

@@ -260,3 +260,50 @@ pub fn write_timeseries(
     write_atomic(&path, timeseries_csv(samples, balances).as_bytes())?;
     Ok(path)
 }
+
+/// [`timeseries_csv`] with a plant's own signals appended as columns
+/// (`columns` names, `rows` one per sample; missing cells stay empty).
+pub fn timeseries_csv_with_extras(
+    samples: &[Sample],
+    balances: Option<&[Option<Balance>]>,
+    columns: &[String],
+    rows: &[Vec<f64>],
+) -> String {
+    let base = timeseries_csv(samples, balances);
+    if columns.is_empty() {
+        return base;
+    }
+    let mut out = String::with_capacity(base.len() * 2);
+    for (i, line) in base.lines().enumerate() {
+        out.push_str(line);
+        if i == 0 {
+            for c in columns {
+                out.push(',');
+                out.push_str(c);
+            }
+        } else {
+            let row = rows.get(i - 1);
+            for k in 0..columns.len() {
+                out.push(',');
+                if let Some(x) = row.and_then(|r| r.get(k)) {
+                    push_num(&mut out, *x);
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Write a run's `timeseries.csv` into `dir` atomically, with its plant's own
+/// signals appended; returns the path.
+pub fn write_run_timeseries(
+    dir: &Path,
+    run: &crate::run::RunResult,
+    balances: Option<&[Option<Balance>]>,
+) -> Result<PathBuf, OutputError> {
+    let path = dir.join(TIMESERIES_FILE);
+    let text = timeseries_csv_with_extras(&run.samples, balances, &run.extra_columns, &run.extras);
+    write_atomic(&path, text.as_bytes())?;
+    Ok(path)
+}

@@ -54,6 +54,17 @@ pub trait Plant {
         None
     }
 
+    /// Names of the plant's own signals beyond the common observation
+    /// (with units in the name, e.g. `fork_travel_m`).
+    fn extra_columns(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
+
+    /// Values of [`extra_columns`](Plant::extra_columns) now, in that order.
+    fn extra_signals(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
     /// Total drive torque that holds straight running at `speed_mps` [m/s]
     /// with the drive split `front_split` [-], if the plant knows it [N m].
     fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use symbolic::balance::{self, BalanceDetail};
 use symbolic::linearize;
 use symbolic::sim::SimConfig;
-use symbolic::{LoadModel, Model, Options};
+use symbolic::{Model, Options};
 use vehicle::{Vehicle, VehicleError};
 
 use crate::awd::{self, PeakSlip, SlipEnergy, SweepAnalysis, SweepManoeuvre};
@@ -190,9 +190,9 @@ pub struct SuiteConfig {
     pub manoeuvre_files: Vec<PathBuf>,
     /// The models to run, names from [`MODELS`].
     pub models: Vec<String>,
-    /// Options of the symbolic model. The workbench uses the quasi-static
-    /// load transfer (not the paper's constant loads): the multibody model
-    /// has suspensions, and the loads of Fig. 7 only move with it.
+    /// Options of the symbolic model: the paper's model (exact forces,
+    /// constant static loads), the physics the multibody's equivalence
+    /// configuration shares.
     pub symbolic_options: Options,
     /// Integrator and capsize limit of the symbolic model.
     pub sim: SimConfig,
@@ -200,13 +200,10 @@ pub struct SuiteConfig {
     pub root_locus_speeds_mps: Vec<f64>,
 }
 
-/// The symbolic options of the workbench: the defaults with the
-/// quasi-static load transfer.
+/// The symbolic options of the workbench: the paper's model, constant
+/// static loads (`LoadModel::QuasiStaticTransfer` is the option that moves them).
 pub fn workbench_symbolic_options() -> Options {
-    Options {
-        loads: LoadModel::QuasiStaticTransfer,
-        ..Options::default()
-    }
+    Options::default()
 }
 
 /// The root-locus speeds of [`ROOT_LOCUS_SPEEDS_MPS`] [m/s].
@@ -333,6 +330,8 @@ fn drive<P: Plant + ?Sized>(
 /// The result of a run that could not start (e.g. the plant could not be built).
 fn not_started(m: &Manoeuvre, split: f64, message: String) -> RunResult {
     RunResult {
+        extra_columns: Vec::new(),
+        extras: Vec::new(),
         samples: Vec::new(),
         status: "not_started".to_string(),
         failure: Some(RunFailure {
@@ -1428,11 +1427,7 @@ pub fn write_outputs(run: &mut SuiteRun, out: &Path) -> Result<Written, ReportEr
                 let bal: Vec<Option<symbolic::balance::Balance>> =
                     r.balances.iter().map(|b| b.map(|d| d.balance)).collect();
                 let with = bal.iter().any(Option::is_some).then_some(bal.as_slice());
-                Ok(vec![output::write_timeseries(
-                    &dir,
-                    &r.result.samples,
-                    with,
-                )?])
+                Ok(vec![output::write_run_timeseries(&dir, &r.result, with)?])
             }
             OutputWork::Mcap(entry, case) => {
                 let runs: Vec<&JobRun> = shared

@@ -37,6 +37,10 @@ pub struct Sample {
 pub struct RunResult {
     /// Samples at the output rate, up to the end or the last tick before a failure.
     pub samples: Vec<Sample>,
+    /// Names of the plant's own signals beyond the common observation.
+    pub extra_columns: Vec<String>,
+    /// Values of those signals, one row per sample (empty without them).
+    pub extras: Vec<Vec<f64>>,
     /// [`STATUS_OK`] or the failure's status word (e.g. `capsized`).
     pub status: String,
     /// The failure, if the run stopped early.
@@ -132,6 +136,7 @@ where
         .min(MAX_PREALLOCATED_SAMPLES);
     let mut samples = Vec::with_capacity(usize::try_from(expected).unwrap_or(0));
     let mut held = Inputs::default();
+    let mut extras = Vec::with_capacity(samples.capacity());
     let mut failure = None;
     let mut completed = 0.0;
     for k in 0..=steps {
@@ -145,6 +150,7 @@ where
                 inputs: held,
                 state: plant.symbolic_state(),
             });
+            extras.push(plant.extra_signals());
             progress(t);
         }
         if k == steps {
@@ -159,6 +165,12 @@ where
     }
     let wall_time_s = started.elapsed().as_secs_f64();
     RunResult {
+        extra_columns: plant
+            .extra_columns()
+            .into_iter()
+            .map(String::from)
+            .collect(),
+        extras,
         samples,
         status: failure
             .as_ref()

@@ -183,7 +183,20 @@ fn simulate_multibody_writes_the_same_columns_as_symbolic() {
         assert_eq!(csv.lines().count(), 22, "header + 21 samples");
         headers.push(csv.lines().next().unwrap().to_string());
     }
-    assert_eq!(headers[0], headers[1]);
+    // The same columns first, then the multibody's own signals.
+    assert!(
+        headers[1].starts_with(&format!("{},", headers[0])),
+        "{}",
+        headers[1]
+    );
+    for extra in [
+        "fork_travel_m",
+        "swingarm_travel_m",
+        "rear_fz_radial_n",
+        "front_contact_x_m",
+    ] {
+        assert!(headers[1].contains(extra), "{extra} missing");
+    }
     let out = s.path().join("bad");
     let o = awd(&[
         "simulate",

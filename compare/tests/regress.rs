@@ -80,9 +80,17 @@ fn the_paper_suite_completes_every_run() {
         "{}",
         roll(report::MAJOR_STEER)
     );
-    // Fig. 7: the rear load rises and the front falls while accelerating.
+    // Fig. 7: on the multibody machine the rear load rises and the front
+    // falls while accelerating (the symbolic model keeps the paper's
+    // constant loads).
     let accel = by_name(report::ACCEL_IN_TURN);
-    let loads: Vec<f64> = accel.paper.iter().map(|r| r.ours.unwrap()).collect();
+    let loads: Vec<f64> = accel
+        .paper
+        .iter()
+        .filter(|r| r.model == "multibody")
+        .map(|r| r.ours.unwrap())
+        .collect();
+    assert_eq!(loads.len(), 4);
     assert!(
         loads[1] > loads[0] + 30.0 && loads[3] < loads[2] - 30.0,
         "{loads:?}"
