@@ -38,7 +38,12 @@ fn runs(dt_s: f64) -> (RunResult, RunResult) {
 
 #[test]
 fn symbolic_and_multibody_agree_on_the_minor_steering_torque_manoeuvre() {
-    let (rs, rm) = runs(multibody::config::DEFAULT_STEP_S);
+    // AWD_EQUIVALENCE_STEP_S measures the step-size trade-off (default: 1 ms).
+    let dt = std::env::var("AWD_EQUIVALENCE_STEP_S")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(multibody::config::DEFAULT_STEP_S);
+    let (rs, rm) = runs(dt);
     assert_eq!(rs.status, STATUS_OK);
     assert_eq!(rm.status, STATUS_OK);
     assert_eq!(rs.samples.len(), rm.samples.len());
@@ -62,6 +67,14 @@ fn symbolic_and_multibody_agree_on_the_minor_steering_torque_manoeuvre() {
     let roll = (roll2 / n).sqrt() / peak_roll;
     let steer = (steer2 / n).sqrt() / peak_steer;
     let path = worst_path / travelled;
+    eprintln!(
+        "equivalence on mS: roll RMS {:.3} % of peak {:.2} deg, steer RMS {:.3} % of peak, trajectory {:.3} % of {:.0} m",
+        100.0 * roll,
+        peak_roll.to_degrees(),
+        100.0 * steer,
+        100.0 * path,
+        travelled
+    );
     assert!(
         peak_roll.to_degrees() > 2.0,
         "the manoeuvre must lean the machine: {}",
