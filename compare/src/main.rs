@@ -145,6 +145,9 @@ struct CompareArgs {
     /// Output directory, created if missing.
     #[arg(long)]
     out: PathBuf,
+    /// Also write a Foxglove-readable MCAP log per case (run.mcap).
+    #[arg(long)]
+    mcap: bool,
 }
 
 #[derive(Debug, Args)]
@@ -162,6 +165,9 @@ struct ReproduceArgs {
     /// Vehicle file (TOML).
     #[arg(long, default_value = DEFAULT_VEHICLE)]
     vehicle: PathBuf,
+    /// Also write a Foxglove-readable MCAP log per case (run.mcap).
+    #[arg(long)]
+    mcap: bool,
 }
 
 /// What `awd simulate` prints and writes to DIR/summary.json.
@@ -390,7 +396,7 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
 
 /// Run a suite with one progress bar per job (hidden off a terminal),
 /// write its outputs if asked, and print its summary table.
-fn run_suite(cfg: report::SuiteConfig, out: Option<&Path>) -> Result<report::SuiteRun> {
+fn run_suite(cfg: report::SuiteConfig, out: Option<&Path>, mcap: bool) -> Result<report::SuiteRun> {
     let suite = report::Suite::load(cfg)?;
     if let Some(o) = out {
         output::prepare_dir(o)?;
@@ -415,7 +421,7 @@ fn run_suite(cfg: report::SuiteConfig, out: Option<&Path>) -> Result<report::Sui
     let mut run = suite.run(&|i, _t_s| bars[i].inc(1));
     bars.iter().for_each(ProgressBar::finish_and_clear);
     if let Some(o) = out {
-        report::write_outputs(&mut run, o)?;
+        report::write_outputs_with(&mut run, o, mcap)?;
     }
     print!("{}", report::summary_table(&run.summary));
     eprintln!("suite finished in {:.1} s", started.elapsed().as_secs_f64());
@@ -426,13 +432,14 @@ fn cmd_compare(a: &CompareArgs) -> Result<()> {
     run_suite(
         report::SuiteConfig::single(&a.vehicle, &a.manoeuvre),
         Some(&a.out),
+        a.mcap,
     )?;
     println!("wrote {}", a.out.display());
     Ok(())
 }
 
 fn cmd_regress(a: &RegressArgs) -> Result<()> {
-    let run = run_suite(report::SuiteConfig::paper(Path::new(".")), None)?;
+    let run = run_suite(report::SuiteConfig::paper(Path::new(".")), None, false)?;
     let dir = Path::new(regress::GOLDEN_DIR);
     if a.bless {
         for p in regress::bless(&run.summary, dir)? {
@@ -458,7 +465,7 @@ fn cmd_reproduce(a: &ReproduceArgs) -> Result<()> {
     let manoeuvre = Manoeuvre::from_file(manoeuvre_file)?;
     let mut cfg = report::SuiteConfig::paper(Path::new("."));
     cfg.vehicle_file = a.vehicle.clone();
-    let suite = run_suite(cfg, Some(&a.out))?;
+    let suite = run_suite(cfg, Some(&a.out), a.mcap)?;
     let verification = a.out.join(VERIFICATION_DIR);
     let run_dir = verification.join(RUN_DIR);
     output::prepare_dir(&verification)?;

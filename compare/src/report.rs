@@ -53,6 +53,14 @@ pub const MULTIBODY_EQUIVALENT: &str = "multibody_equivalent";
 pub const MODELS: &[&str] = &[SYMBOLIC, MULTIBODY_EQUIVALENT, MULTIBODY];
 /// The model the others are compared against.
 pub const REFERENCE_MODEL: &str = MULTIBODY;
+/// The (candidate, reference) pairs of the model-against-model errors:
+/// where the physics is the same (symbolic vs the equivalence
+/// configuration), and against the full machine, as the paper does with Adams.
+pub const COMPARISONS: [(&str, &str); 3] = [
+    (SYMBOLIC, MULTIBODY_EQUIVALENT),
+    (SYMBOLIC, MULTIBODY),
+    (MULTIBODY_EQUIVALENT, MULTIBODY),
+];
 /// Directory of the manoeuvre files, relative to the repository root.
 pub const MANOEUVRE_DIR: &str = "fixtures/manoeuvres";
 /// The vehicle of the paper suite, relative to the repository root.
@@ -755,18 +763,17 @@ impl Suite {
         let mine: Vec<&JobRun> = runs.iter().filter(|r| r.job.entry == i).collect();
         let cases = mine.iter().map(|r| case_summary(r)).collect();
         let mut comparisons = Vec::new();
-        let reference = |case: &str| {
+        let run_of = |case: &str, model: &str| {
             mine.iter()
-                .find(|r| r.job.case == case && r.job.model == REFERENCE_MODEL)
+                .find(|r| r.job.case == case && r.job.model == model)
         };
         for (case, _) in entry.cases() {
-            let Some(reference) = reference(&case) else {
-                continue;
-            };
-            for cand in mine
-                .iter()
-                .filter(|r| r.job.case == case && r.job.model != REFERENCE_MODEL)
-            {
+            for (cand_model, ref_model) in COMPARISONS {
+                let (Some(reference), Some(cand)) =
+                    (run_of(&case, ref_model), run_of(&case, cand_model))
+                else {
+                    continue;
+                };
                 let res: Result<(Comparison, Vec<ErrorPoint>), ComparisonError> =
                     comparison::compare(
                         (&reference.job.model, &reference.result.samples),
@@ -1397,6 +1404,17 @@ enum OutputWork<'a> {
 /// Write every output of `run` into `out` (created if missing), in
 /// parallel; fills `run.timings.outputs_wall_s`.
 pub fn write_outputs(run: &mut SuiteRun, out: &Path) -> Result<Written, ReportError> {
+    write_outputs_with(run, out, false)
+}
+
+/// [`write_outputs`], with a Foxglove-readable MCAP log per case when `mcap`
+/// (JSON-schema channels per model: states, inputs, tire forces; and the
+/// model-against-model errors). Off by default: a log is ≈ 4 MB per case.
+pub fn write_outputs_with(
+    run: &mut SuiteRun,
+    out: &Path,
+    mcap: bool,
+) -> Result<Written, ReportError> {
     let started = Instant::now();
     output::prepare_dir(out)?;
     output::prepare_dir(&out.join(FIGURES_DIR))?;
@@ -1417,7 +1435,9 @@ pub fn write_outputs(run: &mut SuiteRun, out: &Path) -> Result<Written, ReportEr
             cases.push(key);
         }
     }
-    work.extend(cases.into_iter().map(|(e, c)| OutputWork::Mcap(e, c)));
+    if mcap {
+        work.extend(cases.into_iter().map(|(e, c)| OutputWork::Mcap(e, c)));
+    }
     work.extend(plan.iter().map(OutputWork::Figure));
     let shared: &SuiteRun = run;
     let results = parallel_map(&work, |_, w| -> Result<Vec<PathBuf>, ReportError> {

@@ -241,7 +241,7 @@ fn the_same_inputs_give_bit_identical_results() {
 fn the_outputs_are_written_with_report_and_figures() {
     let dir = Scratch::new("suite-out");
     let mut run = paper_run().clone();
-    let written = report::write_outputs(&mut run, dir.path()).unwrap();
+    let written = report::write_outputs_with(&mut run, dir.path(), true).unwrap();
     let out = dir.path();
     let md = std::fs::read_to_string(out.join(REPORT_FILE)).unwrap();
     for needle in [
