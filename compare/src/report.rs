@@ -69,6 +69,7 @@ pub const DEFAULT_VEHICLE: &str = "fixtures/vehicles/paper_awd.toml";
 pub const SUITE_FILES: &[&str] = &[
     "steady_turn.toml",
     "minor_steer_torque.toml",
+    "minor_roll_target.toml",
     "major_steer_torque.toml",
     "accel_in_turn.toml",
     "awd_vs_rwd.toml",
