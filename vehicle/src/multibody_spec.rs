@@ -15,6 +15,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::pacmc::CombinedSlip;
+use crate::validate::Checker;
 use crate::{Axle, Inertia, Vehicle, VehicleError};
 
 /// The multibody split, suspensions and tire extras.
@@ -108,78 +109,12 @@ pub struct TireExtras {
     pub combined: CombinedSlip,
 }
 
-struct Rules<'a> {
-    file: &'a Path,
+/// Rules of the `[multibody]` section beyond the shared ones.
+trait MultibodyRules {
+    fn combined(&self, field: &str, c: &CombinedSlip) -> Result<(), VehicleError>;
 }
 
-impl Rules<'_> {
-    fn fail(&self, field: &str, value: f64, rule: &str) -> VehicleError {
-        VehicleError::Invalid {
-            file: self.file.to_path_buf(),
-            field: format!("multibody.{field}"),
-            value: format!("{value}"),
-            rule: rule.to_string(),
-        }
-    }
-    fn finite(&self, field: &str, v: f64) -> Result<(), VehicleError> {
-        if v.is_finite() {
-            Ok(())
-        } else {
-            Err(self.fail(field, v, "must be a finite number"))
-        }
-    }
-    fn positive(&self, field: &str, v: f64) -> Result<(), VehicleError> {
-        self.finite(field, v)?;
-        if v > 0.0 {
-            Ok(())
-        } else {
-            Err(self.fail(field, v, "must be positive"))
-        }
-    }
-    fn non_negative(&self, field: &str, v: f64) -> Result<(), VehicleError> {
-        self.finite(field, v)?;
-        if v >= 0.0 {
-            Ok(())
-        } else {
-            Err(self.fail(field, v, "must not be negative"))
-        }
-    }
-    fn within(&self, field: &str, v: f64, lo: f64, hi: f64) -> Result<(), VehicleError> {
-        self.finite(field, v)?;
-        if (lo..=hi).contains(&v) {
-            Ok(())
-        } else {
-            Err(self.fail(field, v, &format!("must lie in [{lo}, {hi}]")))
-        }
-    }
-    fn inertia(&self, field: &str, i: &Inertia) -> Result<(), VehicleError> {
-        for (name, v) in [
-            ("xx", i.xx),
-            ("yy", i.yy),
-            ("zz", i.zz),
-            ("xy", i.xy),
-            ("xz", i.xz),
-            ("yz", i.yz),
-        ] {
-            self.finite(&format!("{field}.{name}"), v)?;
-        }
-        let p = i.principal_moments();
-        if p[0] <= 0.0 {
-            return Err(self.fail(
-                field,
-                p[0],
-                "inertia tensor must be positive definite (value is the smallest principal moment)",
-            ));
-        }
-        if p[0] + p[1] < p[2] * (1.0 - 1e-12) {
-            return Err(self.fail(
-                field,
-                p[0] + p[1] - p[2],
-                "principal moments must satisfy I1 + I2 >= I3 (value is I1 + I2 - I3)",
-            ));
-        }
-        Ok(())
-    }
+impl MultibodyRules for Checker<'_> {
     fn combined(&self, field: &str, c: &CombinedSlip) -> Result<(), VehicleError> {
         self.non_negative(&format!("{field}.rbx1"), c.rbx1)?;
         self.non_negative(&format!("{field}.rbx2"), c.rbx2)?;
@@ -213,7 +148,7 @@ impl Rules<'_> {
 /// splits; the first violation is returned, naming the file, field, value
 /// and rule.
 pub fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
-    let k = Rules { file };
+    let k = Checker::new(file, "multibody.");
     let r = &m.rider;
     k.positive("rider.mass", r.mass)?;
     k.finite("rider.ahead_of_a", r.ahead_of_a)?;
@@ -224,7 +159,7 @@ pub fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<(), Vehic
     k.positive("swingarm.mass", s.mass)?;
     k.positive("swingarm.length", s.length)?;
     k.positive("swingarm.pivot_height", s.pivot_height)?;
-    k.within(
+    k.range(
         "swingarm.mass_centre_fraction",
         s.mass_centre_fraction,
         0.0,

@@ -9,27 +9,35 @@ pub const GEOMETRY_TOLERANCE_M: f64 = 1e-3;
 /// Physical range of the caster angle ε [rad] (0° to 45°).
 pub const CASTER_RANGE_RAD: (f64, f64) = (0.0, std::f64::consts::FRAC_PI_4);
 
-struct Checker<'a> {
+/// Builds the errors of one file's rules: file, field (under a prefix),
+/// value, rule. Shared by every section of the vehicle file.
+pub(crate) struct Checker<'a> {
     file: &'a Path,
+    prefix: &'static str,
 }
 
-impl Checker<'_> {
-    fn fail(&self, field: &str, value: f64, rule: &str) -> VehicleError {
+impl<'a> Checker<'a> {
+    /// Rules of the fields of `file`, named under `prefix` (e.g. `multibody.`).
+    pub(crate) fn new(file: &'a Path, prefix: &'static str) -> Self {
+        Self { file, prefix }
+    }
+
+    pub(crate) fn fail(&self, field: &str, value: f64, rule: &str) -> VehicleError {
         VehicleError::Invalid {
             file: self.file.to_path_buf(),
-            field: field.to_string(),
+            field: format!("{}{field}", self.prefix),
             value: format!("{value}"),
             rule: rule.to_string(),
         }
     }
-    fn finite(&self, field: &str, v: f64) -> Result<(), VehicleError> {
+    pub(crate) fn finite(&self, field: &str, v: f64) -> Result<(), VehicleError> {
         if v.is_finite() {
             Ok(())
         } else {
             Err(self.fail(field, v, "must be a finite number"))
         }
     }
-    fn positive(&self, field: &str, v: f64) -> Result<(), VehicleError> {
+    pub(crate) fn positive(&self, field: &str, v: f64) -> Result<(), VehicleError> {
         self.finite(field, v)?;
         if v > 0.0 {
             Ok(())
@@ -37,7 +45,7 @@ impl Checker<'_> {
             Err(self.fail(field, v, "must be positive"))
         }
     }
-    fn non_negative(&self, field: &str, v: f64) -> Result<(), VehicleError> {
+    pub(crate) fn non_negative(&self, field: &str, v: f64) -> Result<(), VehicleError> {
         self.finite(field, v)?;
         if v >= 0.0 {
             Ok(())
@@ -45,7 +53,7 @@ impl Checker<'_> {
             Err(self.fail(field, v, "must not be negative"))
         }
     }
-    fn range(&self, field: &str, v: f64, lo: f64, hi: f64) -> Result<(), VehicleError> {
+    pub(crate) fn range(&self, field: &str, v: f64, lo: f64, hi: f64) -> Result<(), VehicleError> {
         self.finite(field, v)?;
         if (lo..=hi).contains(&v) {
             Ok(())
@@ -53,7 +61,7 @@ impl Checker<'_> {
             Err(self.fail(field, v, &format!("must lie in [{lo}, {hi}]")))
         }
     }
-    fn inertia(&self, field: &str, i: &Inertia) -> Result<(), VehicleError> {
+    pub(crate) fn inertia(&self, field: &str, i: &Inertia) -> Result<(), VehicleError> {
         for (name, v) in [
             ("xx", i.xx),
             ("yy", i.yy),
@@ -151,7 +159,7 @@ impl Checker<'_> {
 
 /// Apply every rule, returning the first violation.
 pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
-    let k = Checker { file };
+    let k = Checker::new(file, "");
     k.range("gravity", v.gravity, 0.0, 100.0)?;
     k.positive("gravity", v.gravity)?;
     let g = &v.geometry;
