@@ -145,30 +145,7 @@ mod tests {
     use num_dual::Dual64;
 
     fn params() -> TireParams {
-        TireParams {
-            nominal_load: 1200.0,
-            bx: 12.0,
-            cx: 1.6,
-            dx: 1560.0,
-            ex: 0.0,
-            by: 9.0,
-            cy: 1.2,
-            dy: 1500.0,
-            ey: -0.5,
-            b_phi: 0.75,
-            c_phi: 1.0,
-            e_phi: 0.0,
-            qsx2: 0.2,
-            qsx3: 0.05,
-            ssz2: 0.0,
-            ssz3: 0.2,
-            dt: 0.03,
-            bt: 10.0,
-            ct: 1.2,
-            et: -0.5,
-            qdz8: 0.05,
-            slip_limit: 0.5,
-        }
+        crate::tire::tests::params()
     }
     fn combined() -> CombinedSlip {
         CombinedSlip {

@@ -116,11 +116,12 @@ pub fn paper<S: Scalar>(p: &TireParams, radius: f64, load: S, slip: &Slip<S>) ->
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use num_dual::Dual64;
 
-    fn params() -> TireParams {
+    /// The representative 120/70 R17 set of vehicle-data.md, for unit tests.
+    pub(crate) fn params() -> TireParams {
         TireParams {
             nominal_load: 1200.0,
             bx: 12.0,
