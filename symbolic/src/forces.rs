@@ -1,7 +1,7 @@
 //! Tire contact, loads and the generalized forces Q (eqs. 2–6).
 
+use vehicle::Scalar;
 use vehicle::tire::{self, Slip, TireForces};
-use vehicle::{Scalar, WheelId};
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::kinematics::{Pose, Rates, TireFrame, down, front_tire_frame, rear_tire_frame};
@@ -212,6 +212,3 @@ pub fn inputs<S: Scalar>(m: &Model, qd: &[S; N_DOF], u: &Inputs) -> [S; N_DOF] {
     out[THETA_F] = S::from(-u.tau_front);
     out
 }
-
-/// Which wheel a contact index is.
-pub const WHEELS: [WheelId; 2] = WheelId::BOTH;

@@ -255,29 +255,6 @@ impl<S: Scalar> Rates<S> {
             steer_rate: f(self.steer_rate),
         }
     }
-
-    /// Sum of two rate sets: the rates of q̇₁ + q̇₂ (rates are linear in q̇).
-    pub fn plus(&self, o: &Rates<S>) -> Rates<S> {
-        Rates {
-            v_a: add(self.v_a, o.v_a),
-            omega_r: add(self.omega_r, o.omega_r),
-            omega_f: add(self.omega_f, o.omega_f),
-            omega_r_body: add(self.omega_r_body, o.omega_r_body),
-            omega_f_body: add(self.omega_f_body, o.omega_f_body),
-            v_gr: add(self.v_gr, o.v_gr),
-            v_gf: add(self.v_gf, o.v_gf),
-            spin_r: self.spin_r + o.spin_r,
-            spin_f: self.spin_f + o.spin_f,
-            omega_wr: add(self.omega_wr, o.omega_wr),
-            omega_wf: add(self.omega_wf, o.omega_wf),
-            v_p_material: add(self.v_p_material, o.v_p_material),
-            v_s_material: add(self.v_s_material, o.v_s_material),
-            v_p: add(self.v_p, o.v_p),
-            v_s: add(self.v_s, o.v_s),
-            v_cp: add(self.v_cp, o.v_cp),
-            steer_rate: self.steer_rate + o.steer_rate,
-        }
-    }
 }
 
 impl<S: Scalar> Pose<S> {
