@@ -142,7 +142,6 @@ pub fn pacmc<S: Scalar>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use num_dual::Dual64;
 
     fn params() -> TireParams {
         crate::tire::tests::params()
@@ -248,32 +247,8 @@ mod tests {
 
     #[test]
     fn linear_stiffnesses_are_bcd_products() {
-        let p = params();
-        let cs = combined();
-        for &z in &[800.0, 1200.0, 1500.0] {
-            let d = |l: Dual64, a: Dual64, g: Dual64| {
-                pacmc(
-                    &p,
-                    &cs,
-                    R,
-                    Dual64::from(z),
-                    &Slip {
-                        lambda: l,
-                        alpha: a,
-                        camber: g,
-                    },
-                )
-            };
-            let zero = Dual64::from(0.0);
-            let one = Dual64::from(0.0).derivative();
-            let kx = d(one, zero, zero).x.eps;
-            let ky = d(zero, one, zero).y.eps;
-            let kg = d(zero, zero, one).y.eps;
-            assert!((kx - p.bx * p.cx * p.dx).abs() < 1e-9 * kx, "{kx}");
-            assert!((ky - p.by * p.cy * p.dy).abs() < 1e-9 * ky, "{ky}");
-            let camber = p.b_phi * p.c_phi * p.dy * z / p.nominal_load;
-            assert!((kg - camber).abs() < 1e-9 * kg, "{kg} vs {camber}");
-        }
+        let (p, cs) = (params(), combined());
+        crate::tire::tests::assert_bcd_stiffnesses(|z, s| pacmc(&p, &cs, R, z, s), 1e-9);
     }
 
     #[test]

@@ -184,19 +184,21 @@ pub(crate) mod tests {
         assert!((a.x + b.x).abs() < 1e-9 * a.x.abs());
     }
 
-    #[test]
-    fn linear_stiffnesses_are_bcd_products() {
+    /// At zero slip and camber, a law's stiffnesses are the B·C·D products
+    /// of the paper's set, scaled by the load for camber, to `tol` relative.
+    pub(crate) fn assert_bcd_stiffnesses(
+        law: impl Fn(Dual64, &Slip<Dual64>) -> TireForces<Dual64>,
+        tol: f64,
+    ) {
         let p = params();
         for &z in &[800.0, 1200.0, 1500.0] {
-            let d = |l: Dual64, a: Dual64, g: Dual64| {
-                paper(
-                    &p,
-                    R,
+            let d = |lambda, alpha, camber| {
+                law(
                     Dual64::from(z),
                     &Slip {
-                        lambda: l,
-                        alpha: a,
-                        camber: g,
+                        lambda,
+                        alpha,
+                        camber,
                     },
                 )
             };
@@ -205,11 +207,17 @@ pub(crate) mod tests {
             let kx = d(one, zero, zero).x.eps;
             let ky = d(zero, one, zero).y.eps;
             let kg = d(zero, zero, one).y.eps;
-            assert!((kx - p.bx * p.cx * p.dx).abs() < 1e-6 * kx, "{kx}");
-            assert!((ky - p.by * p.cy * p.dy).abs() < 1e-6 * ky, "{ky}");
+            assert!((kx - p.bx * p.cx * p.dx).abs() < tol * kx, "{kx}");
+            assert!((ky - p.by * p.cy * p.dy).abs() < tol * ky, "{ky}");
             let camber = p.b_phi * p.c_phi * p.dy * z / p.nominal_load;
-            assert!((kg - camber).abs() < 1e-6 * kg, "{kg} vs {camber}");
+            assert!((kg - camber).abs() < tol * kg, "{kg} vs {camber}");
         }
+    }
+
+    #[test]
+    fn linear_stiffnesses_are_bcd_products() {
+        let p = params();
+        assert_bcd_stiffnesses(|z, s| paper(&p, R, z, s), 1e-6);
     }
 
     #[test]
