@@ -15,6 +15,7 @@
 pub mod awd;
 pub mod comparison;
 pub mod controls;
+pub mod family_report;
 pub mod figures;
 pub mod manoeuvre;
 pub mod mcap_log;
@@ -27,6 +28,7 @@ pub mod regress;
 pub mod report;
 pub mod rider;
 pub mod run;
+pub mod steady_family;
 pub mod steady_turn;
 pub mod trim_report;
 

@@ -17,7 +17,6 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -50,14 +49,19 @@ pub const MULTIBODY: &str = "multibody";
 /// the same physics as the symbolic model, by an independent engine.
 pub const MULTIBODY_EQUIVALENT: &str = "multibody_equivalent";
 /// The models [`run_model`] can run, in report order.
-pub const MODELS: &[&str] = &[SYMBOLIC, MULTIBODY_EQUIVALENT, MULTIBODY];
+pub const MODELS: &[&str] = &[SYMBOLIC, SYMBOLIC_TOROIDAL, MULTIBODY_EQUIVALENT, MULTIBODY];
+/// Name of the Lagrangian model with toroidal tires and the exact front
+/// contact ([`toroidal_options`]): the simple model with the richer machine's
+/// tire width, the one compared with the full machine.
+pub const SYMBOLIC_TOROIDAL: &str = "symbolic_toroidal";
 /// The model the others are compared against.
 pub const REFERENCE_MODEL: &str = MULTIBODY;
 /// The (candidate, reference) pairs of the model-against-model errors:
 /// where the physics is the same (symbolic vs the equivalence
 /// configuration), and against the full machine, as the paper does with Adams.
-pub const COMPARISONS: [(&str, &str); 3] = [
+pub const COMPARISONS: [(&str, &str); 4] = [
     (SYMBOLIC, MULTIBODY_EQUIVALENT),
+    (SYMBOLIC_TOROIDAL, MULTIBODY),
     (SYMBOLIC, MULTIBODY),
     (MULTIBODY_EQUIVALENT, MULTIBODY),
 ];
@@ -215,6 +219,25 @@ pub fn workbench_symbolic_options() -> Options {
     Options::default()
 }
 
+/// The suite's symbolic options with toroidal tires and the exact front
+/// contact: the `symbolic_toroidal` model.
+pub fn toroidal_options(thin: Options) -> Options {
+    Options {
+        tire_shape: symbolic::TireShape::Toroidal,
+        front_contact: symbolic::FrontContact::Exact,
+        ..thin
+    }
+}
+
+/// The symbolic options of a symbolic model name; `None` for other models.
+pub fn symbolic_options_of(model: &str, thin: Options) -> Option<Options> {
+    match model {
+        SYMBOLIC => Some(thin),
+        SYMBOLIC_TOROIDAL => Some(toroidal_options(thin)),
+        _ => None,
+    }
+}
+
 /// The root-locus speeds of [`ROOT_LOCUS_SPEEDS_MPS`] [m/s].
 pub fn root_locus_speeds() -> Vec<f64> {
     let (from, to, step) = ROOT_LOCUS_SPEEDS_MPS;
@@ -305,12 +328,12 @@ pub fn run_model(
     progress: &mut dyn FnMut(f64),
 ) -> Result<RunResult, String> {
     let split = vehicle.drive.front_split;
+    if let Some(options) = symbolic_options_of(model, config.symbolic_options) {
+        let m = Model::new(vehicle, options);
+        let mut plant = symbolic_plant(&m, &manoeuvre.initial, config.sim);
+        return Ok(drive(&mut plant, manoeuvre, split, progress));
+    }
     match model {
-        SYMBOLIC => {
-            let m = Model::new(vehicle, config.symbolic_options);
-            let mut plant = symbolic_plant(&m, &manoeuvre.initial, config.sim);
-            Ok(drive(&mut plant, manoeuvre, split, progress))
-        }
         MULTIBODY | MULTIBODY_EQUIVALENT => {
             let config = if model == MULTIBODY {
                 multibody::Config::default()
@@ -356,35 +379,14 @@ fn not_started(m: &Manoeuvre, split: f64, message: String) -> RunResult {
     }
 }
 
-/// Apply `f` to every item on up to all cores (std threads, work shared by
-/// an atomic counter); results in item order.
-pub fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(usize, &T) -> R + Sync) -> Vec<R> {
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(items.len())
-        .max(1);
-    let next = AtomicUsize::new(0);
-    let mut out: Vec<(usize, R)> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers)
-            .map(|_| {
-                scope.spawn(|| {
-                    let mut mine = Vec::new();
-                    loop {
-                        let i = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(item) = items.get(i) else { break };
-                        mine.push((i, f(i, item)));
-                    }
-                    mine
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap_or_default())
-            .collect()
-    });
-    out.sort_by_key(|(i, _)| *i);
-    out.into_iter().map(|(_, r)| r).collect()
+/// Apply `f` to every item on rayon's pool; results in item order
+/// (deterministic whatever the scheduling).
+pub fn parallel_map<T: Sync, R: Send>(
+    items: &[T],
+    f: impl Fn(usize, &T) -> R + Sync + Send,
+) -> Vec<R> {
+    use rayon::prelude::*;
+    items.par_iter().enumerate().map(|(i, x)| f(i, x)).collect()
 }
 
 /// Statistics of a signal over a window.
@@ -549,8 +551,22 @@ pub struct SuiteSummary {
     pub root_locus: Vec<RootLocusPoint>,
     /// Speeds where straight running could not be trimmed, with why [m/s].
     pub root_locus_failures: Vec<(f64, String)>,
+    /// The steady turn of the [`STEADY_TURN`] manoeuvre on every member of
+    /// the model family (`crate::steady_family`); null without that manoeuvre.
+    pub steady_family: Option<SteadyFamily>,
     /// Figures of the whole suite, relative to the output directory.
     pub figures: Vec<String>,
+}
+
+/// The steady-turn family table and its operating point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SteadyFamily {
+    /// Speed target [m/s].
+    pub speed_mps: f64,
+    /// Yaw-rate target [rad/s].
+    pub yaw_rate_radps: f64,
+    /// One row per model.
+    pub rows: Vec<crate::steady_family::FamilyRow>,
 }
 
 /// Wall-clock time of one run.
@@ -685,7 +701,16 @@ impl Suite {
         let jobs = self.jobs();
         let model = self.symbolic_model();
         let started = Instant::now();
+        let toroidal = Model::new(
+            &self.vehicle,
+            toroidal_options(self.config.symbolic_options),
+        );
         let runs: Vec<JobRun> = parallel_map(&jobs, |i, job| {
+            let model = if job.model == SYMBOLIC_TOROIDAL {
+                &toroidal
+            } else {
+                &model
+            };
             let mut tick = |t: f64| progress(i, t);
             let result = run_model(
                 &job.model,
@@ -698,7 +723,7 @@ impl Suite {
             let balances = result
                 .samples
                 .iter()
-                .map(|s| s.state.map(|st| balance::detail(&model, &st, &s.inputs)))
+                .map(|s| s.state.map(|st| balance::detail(model, &st, &s.inputs)))
                 .collect();
             JobRun {
                 job: job.clone(),
@@ -711,6 +736,7 @@ impl Suite {
         let (root_locus, root_locus_failures) =
             root_locus(&model, &self.config.root_locus_speeds_mps);
         let root_locus_wall_s = started.elapsed().as_secs_f64();
+        let steady_family = self.steady_family();
         let mut errors = Vec::new();
         let manoeuvres = self
             .entries
@@ -739,6 +765,7 @@ impl Suite {
             manoeuvres,
             root_locus,
             root_locus_failures,
+            steady_family,
             figures: Vec::new(),
         };
         let mut run = SuiteRun {
@@ -750,6 +777,24 @@ impl Suite {
         let plan = figure_plan(&run);
         assign_figures(&mut run.summary, &plan);
         run
+    }
+
+    /// The family table at the operating point of the suite's
+    /// [`STEADY_TURN`] manoeuvre, if the suite has it.
+    fn steady_family(&self) -> Option<SteadyFamily> {
+        let (_, entry) = self
+            .entries
+            .iter()
+            .find(|(_, e)| e.manoeuvre().name == STEADY_TURN)?;
+        let m = entry.manoeuvre();
+        let (speed_mps, yaw_rate_radps) = crate::steady_family::operating_point(m)?;
+        let thin = self.config.symbolic_options;
+        let rows = crate::steady_family::table(&self.vehicle, m, thin, toroidal_options(thin))?;
+        Some(SteadyFamily {
+            speed_mps,
+            yaw_rate_radps,
+            rows,
+        })
     }
 
     /// The summary of entry `i`.
@@ -1814,6 +1859,13 @@ pub fn report_markdown(s: &SuiteSummary) -> String {
             }
         );
         let _ = writeln!(o, "![root locus]({FIGURES_DIR}/root_locus.svg)\n");
+    }
+    if let Some(f) = &s.steady_family {
+        o.push_str(&crate::family_report::family_markdown(
+            &f.rows,
+            f.speed_mps,
+            f.yaw_rate_radps,
+        ));
     }
     for m in &s.manoeuvres {
         let _ = writeln!(o);
