@@ -508,6 +508,10 @@ pub struct PaperRow {
     pub ours: Option<f64>,
     /// The paper's value, in the quantity's unit.
     pub paper: f64,
+    /// `calibration` where the representative data were chosen to approach
+    /// the paper's number (operating point, loads: `docs/calibration.md`),
+    /// `verification` where the number checks the model (balance residuals).
+    pub kind: String,
 }
 
 /// Everything about one manoeuvre file.
@@ -1006,11 +1010,17 @@ fn paper_rows(m: &Manoeuvre, runs: &[&JobRun]) -> Vec<PaperRow> {
     for r in runs {
         let model = r.job.model.clone();
         let mut row = |quantity: &str, ours: Option<f64>, paper: f64| {
+            let kind = if quantity.contains('Δ') {
+                PAPER_VERIFICATION
+            } else {
+                PAPER_CALIBRATION
+            };
             rows.push(PaperRow {
                 quantity: quantity.to_string(),
                 model: model.clone(),
                 ours,
                 paper,
+                kind: kind.to_string(),
             });
         };
         if m.name == STEADY_TURN {
@@ -1072,6 +1082,11 @@ fn paper_rows(m: &Manoeuvre, runs: &[&JobRun]) -> Vec<PaperRow> {
     }
     rows
 }
+
+/// [`PaperRow::kind`] of a number the representative data were tuned toward.
+pub const PAPER_CALIBRATION: &str = "calibration";
+/// [`PaperRow::kind`] of a number that checks the model.
+pub const PAPER_VERIFICATION: &str = "verification";
 
 /// Weave, wobble and capsize eigenvalues at each speed, and the speeds
 /// where straight running could not be trimmed.
@@ -1654,8 +1669,8 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
     }
     if !m.paper.is_empty() {
         let _ = writeln!(o, "\n### Against the paper\n");
-        let _ = writeln!(o, "| quantity | model | ours | paper |");
-        let _ = writeln!(o, "|---|---|---:|---:|");
+        let _ = writeln!(o, "| quantity | model | ours | paper | kind |");
+        let _ = writeln!(o, "|---|---|---:|---:|---|");
         for r in &m.paper {
             let ours = match r.ours {
                 Some(x) if x != 0.0 && x.abs() < 1e-2 => sci(Some(x), 2),
@@ -1663,18 +1678,21 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
             };
             let _ = writeln!(
                 o,
-                "| {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} |",
                 cell(&r.quantity),
                 r.model,
                 ours,
-                r.paper
+                r.paper,
+                r.kind
             );
         }
         let _ = writeln!(
             o,
-            "\nThe machine is representative, not the paper's (its Tables 4–5 are missing), so \
-             operating-point numbers are expected near the paper's, not equal; the balance \
-             residuals should be at or below the paper's (ours use the model's own accelerations)."
+            "\nThe machine is representative, not the paper's (its Tables 4–5 are missing). Rows \
+             marked `calibration` are numbers its data were tuned toward within physical ranges \
+             (`docs/calibration.md`): agreement there is by construction, not a validation. Rows \
+             marked `verification` check the model: the balance residuals should be at or below \
+             the paper's (ours use the model's own accelerations)."
         );
     }
     let _ = writeln!(o, "\n### Model against model\n");
