@@ -78,6 +78,36 @@ struct TrimArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
+    /// Tire cross-section of the symbolic model.
+    #[arg(long, value_enum, default_value_t = TireShapeArg::Thin)]
+    tire_shape: TireShapeArg,
+}
+
+/// Tire cross-section of the symbolic model (`--tire-shape`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum TireShapeArg {
+    /// Thin discs (the paper's model).
+    Thin,
+    /// Torus tires with the crown radii of the vehicle file and the exact
+    /// front contact (`Options::toroidal()`).
+    Toroidal,
+}
+
+impl From<TireShapeArg> for symbolic::TireShape {
+    fn from(t: TireShapeArg) -> Self {
+        match t {
+            TireShapeArg::Thin => symbolic::TireShape::Thin,
+            TireShapeArg::Toroidal => symbolic::TireShape::Toroidal,
+        }
+    }
+}
+
+/// Symbolic options for a tire shape: the default (thin) or `Options::toroidal()`.
+fn symbolic_options(shape: symbolic::TireShape) -> Options {
+    match shape {
+        symbolic::TireShape::Thin => Options::default(),
+        symbolic::TireShape::Toroidal => Options::toroidal(),
+    }
 }
 
 #[derive(Debug, Args)]
@@ -91,6 +121,9 @@ struct LinearizeArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
+    /// Tire cross-section of the symbolic model.
+    #[arg(long, value_enum, default_value_t = TireShapeArg::Thin)]
+    tire_shape: TireShapeArg,
 }
 
 /// Which model runs the manoeuvre.
@@ -132,6 +165,10 @@ struct SimulateArgs {
     /// stiff thin tires, no relaxation, the paper's tire law at static loads).
     #[arg(long)]
     equivalent: bool,
+    /// Symbolic only: tire cross-section; overrides the manoeuvre file's
+    /// `tire_shape` (absent from both: thin).
+    #[arg(long, value_enum)]
+    tire_shape: Option<TireShapeArg>,
 }
 
 #[derive(Debug, Args)]
@@ -273,7 +310,7 @@ fn cmd_trim(a: &TrimArgs) -> Result<()> {
         yaw_rate: a.yaw_rate,
         front_split: a.split.unwrap_or(vehicle.drive.front_split),
     };
-    let model = Model::new(&vehicle, Options::default());
+    let model = Model::new(&vehicle, symbolic_options(a.tire_shape.into()));
     let t = trim::solve(&model, &target)
         .with_context(|| format!("trim at {} m/s, {} rad/s", a.speed, a.yaw_rate))?;
     let report = TrimReport::from(&t);
@@ -295,7 +332,7 @@ fn cmd_linearize(a: &LinearizeArgs) -> Result<()> {
         )?;
     }
     let vehicle = load_vehicle(&a.vehicle)?;
-    let model = Model::new(&vehicle, Options::default());
+    let model = Model::new(&vehicle, symbolic_options(a.tire_shape.into()));
     let mut speeds = Vec::with_capacity(a.speeds.len());
     for &v in &a.speeds {
         let l = linearize::straight(&model, v)
@@ -372,10 +409,21 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     if a.equivalent && a.model != ModelKind::Multibody {
         bail!("--equivalent applies to --model multibody only");
     }
+    if a.tire_shape.is_some() && a.model != ModelKind::Symbolic {
+        bail!("--tire-shape applies to --model symbolic only");
+    }
     output::prepare_dir(&a.out)?;
     let result = match a.model {
         ModelKind::Symbolic => run_symbolic(
-            &Model::new(&vehicle, Options::default()),
+            &Model::new(
+                &vehicle,
+                symbolic_options(
+                    a.tire_shape
+                        .map(Into::into)
+                        .or(manoeuvre.tire_shape)
+                        .unwrap_or_default(),
+                ),
+            ),
             &manoeuvre,
             a.json,
         ),

@@ -120,6 +120,10 @@ pub struct Manoeuvre {
     /// Closed-loop rider.
     #[serde(default)]
     pub rider: RiderSpec,
+    /// Tire shape of the symbolic model (`"thin"` or `"toroidal"`; absent:
+    /// thin, the paper's). `--tire-shape` on the command line overrides it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tire_shape: Option<symbolic::TireShape>,
 }
 
 fn default_control_rate() -> f64 {

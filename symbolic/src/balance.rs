@@ -7,7 +7,11 @@
 //! plane, roll about X1 and yaw about Z1 through A: those are the balance
 //! components. The vertical force and the pitch moment are carried by the
 //! ground constraint (no heave or pitch freedom, as in the paper); they are
-//! reported as constraint reactions, not residuals.
+//! reported as constraint reactions, not residuals. With the front-contact
+//! constraint (`FrontContact::Exact`) the reaction is the ideal one of the
+//! road, vertical forces at the true contacts P and S (workless on every
+//! motion the coordinates allow); it is solved from the vertical force and
+//! pitch moment and removed from the roll, yaw and in-plane components.
 
 use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
@@ -17,6 +21,7 @@ use crate::dynamics::accelerations;
 use crate::energy::kinetic;
 use crate::forces::drag;
 use crate::kinematics::{Rates, down, pose, rates};
+use crate::model::FrontContact;
 use crate::vec3::{V3, add, cross, dot, lift, mul, re, scale, sub, zero};
 use crate::{Inputs, Model, State};
 
@@ -146,6 +151,21 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
         moment = add(moment, cross(at, net));
     }
     moment = sub(moment, add(hr, hf));
+    let (reaction_vertical, reaction_pitch) = (-force[2], -moment[1]);
+    if model.options().front_contact == FrontContact::Exact {
+        // Vertical reactions Nr at P, Nf at S (force −N ẑ) cancelling the
+        // vertical force and pitch moment: −(Nr + Nf) = −Fz,
+        // Nr Px + Nf Sx = −My (moment of −N ẑ about A: y part x N).
+        let (px, sx) = (p.p[0], p.s[0]);
+        let (fz, my) = (force[2], moment[1]);
+        let nf = (-my - px * fz) / (sx - px);
+        let nr = fz - nf;
+        for (n, at) in [(nr, p.p), (nf, p.s)] {
+            let f = scale(down(), -n);
+            force = add(force, f);
+            moment = add(moment, cross(at, f));
+        }
+    }
 
     // Power: external and internal sources against the rate of T + V.
     let drive = -inputs.tau_rear * qd[crate::coords::THETA_R]
@@ -178,8 +198,8 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
         },
         force_residual_n: [force[0], force[1]],
         moment_residual_nm: [moment[0], moment[2]],
-        constraint_vertical_n: -force[2],
-        constraint_pitch_nm: -moment[1],
+        constraint_vertical_n: reaction_vertical,
+        constraint_pitch_nm: reaction_pitch,
         drive_power_w: drive,
         slip_power_w: slip,
         tire_moment_power_w: tire_m,

@@ -8,21 +8,23 @@
 //! exactly as the paper writes (34) and (38); a test checks them against the
 //! derivatives of the positions.
 //!
-//! The wheels are thin discs (the paper's model): the rear contact P is the
-//! disc's lowest point, b behind A; the front contact S is the lowest point of
-//! the front disc, which for δ ≠ 0 is not exactly l ahead of A nor exactly on
-//! the ground (the model has no pitch freedom, as in the paper).
+//! The wheels are thin discs (the paper's model) or tori ([`crate::torus`]):
+//! the rear contact P is the tire's lowest point, b behind A; the front
+//! contact S is the lowest point of the front tire, which for δ ≠ 0 is not
+//! exactly l ahead of A nor, without the pitch constraint, exactly on the
+//! ground (no pitch freedom, as in the paper). With `FrontContact::Exact` the
+//! pitch μ(φ, δ) of [`crate::pitch`] holds S on the road and adds μ̇ about
+//! the rear axle to the rear frame's angular velocity.
 
 use vehicle::Scalar;
 
 use crate::Model;
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
+use crate::model::FrontContact;
 use crate::vec3::{self, M3, V3, add, cross, dot, lift, mul, scale, sub};
+use crate::{pitch, torus};
 
-/// Unit vector ẑ (down), the road normal pointing into the road.
-pub fn down<S: Scalar>() -> V3<S> {
-    lift([0.0, 0.0, 1.0])
-}
+pub use crate::torus::down;
 
 /// Configuration-dependent geometry (components in Σ1, points from A) [m].
 #[derive(Debug, Clone, Copy)]
@@ -56,21 +58,31 @@ pub struct Pose<S> {
     pub u_f: V3<S>,
     /// |ẑ − (ẑ·Y4) Y4|, the normalizer of u_f.
     pub w_f: S,
+    /// Rear tire cross-section centre O on the roll axis (fixed in Σ1) [m].
+    pub o_r: V3<S>,
+    /// Pitch axis Rx(φ) Y (the rear axle direction) [-].
+    pub pitch_axis: V3<S>,
+    /// Pitch μ [rad] and its partials ∂μ/∂φ, ∂μ/∂δ [-] (zero without the
+    /// front-contact constraint).
+    pub mu: S,
+    pub mu_phi: S,
+    pub mu_delta: S,
 }
 
 /// Geometry of configuration q; only ψ, φ, δ enter (X, Y and the wheel
-/// spins are cyclic by construction).
+/// spins are cyclic by construction). Torus tires and the pitch constraint
+/// per the options ([`crate::torus`], [`crate::pitch`]).
 pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
     let g = &m.vehicle.geometry;
     let (sp, cp_) = q[PSI].sin_cos();
-    let (sphi, cphi) = q[PHI].sin_cos();
-    let (sd, cd) = q[DELTA].sin_cos();
-    let (se, ce) = g.caster.sin_cos();
-    let r2 = vec3::rot_x(sphi, cphi);
-    let r3 = vec3::matmul(&r2, &vec3::rot_y(S::from(se), S::from(ce)));
-    let r4 = vec3::matmul(&r3, &vec3::rot_z(sd, cd));
-    let gr = mul(&r2, lift([0.0, 0.0, -g.h]));
-    let h = mul(&r3, lift([g.a, 0.0, 0.0]));
+    let pitch = match m.options.front_contact {
+        FrontContact::Free => None,
+        FrontContact::Exact => Some(pitch::pitch(m, q[PHI], q[DELTA])),
+    };
+    let pl = torus::placement(m, q[PHI], q[DELTA], pitch.map(|p| p.mu));
+    let (r2, r3, r4, t) = (pl.r2, pl.r3, pl.r4, pl.t);
+    let gr = add(t, mul(&r2, lift([0.0, 0.0, -g.h])));
+    let h = pl.h;
     let gf = add(
         h,
         add(
@@ -78,22 +90,20 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
             mul(&r4, lift([g.e, 0.0, 0.0])),
         ),
     );
-    let rear_axle = lift([-g.b, 0.0, 0.0]);
-    let cr = add(rear_axle, mul(&r2, lift([0.0, 0.0, -g.rear_radius])));
-    let p = rear_axle;
-    let (d, zc) = m.front_wheel_offset;
-    let cf = add(h, mul(&r4, lift([d, 0.0, zc])));
-    let n_f = vec3::col(&r4, 1);
-    let z = down::<S>();
-    let w = sub(z, scale(n_f, dot(z, n_f)));
-    let w_f = vec3::norm(w);
-    let u_f = scale(w, w_f.recip());
-    let s = add(cf, scale(u_f, S::from(g.front_radius)));
+    // P = O + ρr ẑ: b behind A on the road, whatever φ and μ.
+    let (rho_r, _) = m.crown_radii();
+    let p = add(pl.o_r, scale(down(), S::from(rho_r)));
     let ar = &m.vehicle.aero;
-    let cp = mul(
-        &r2,
-        lift([-g.b + ar.cp_ahead_of_rear_contact, 0.0, -ar.cp_height]),
+    let cp = add(
+        t,
+        mul(
+            &r2,
+            lift([-g.b + ar.cp_ahead_of_rear_contact, 0.0, -ar.cp_height]),
+        ),
     );
+    let (sphi, cphi) = q[PHI].sin_cos();
+    let z = S::zero();
+    let (mu, mu_phi, mu_delta) = pitch.map_or((z, z, z), |p| (p.mu, p.mu_phi, p.mu_delta));
     Pose {
         cos_psi: cp_,
         sin_psi: sp,
@@ -103,14 +113,19 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
         gr,
         h,
         gf,
-        cr,
-        cf,
+        cr: pl.cr,
+        cf: pl.cf,
         p,
-        s,
+        s: pl.s,
         cp,
-        n_f,
-        u_f,
-        w_f,
+        n_f: pl.n_f,
+        u_f: pl.u_f,
+        w_f: pl.w_f,
+        o_r: pl.o_r,
+        pitch_axis: [z, cphi, sphi],
+        mu,
+        mu_phi,
+        mu_delta,
     }
 }
 
@@ -154,21 +169,29 @@ pub fn rates<S: Scalar>(m: &Model, pose: &Pose<S>, qd: &[S; N_DOF]) -> Rates<S> 
     let z = S::zero();
     let v_a = [c * qd[X] + s * qd[Y], -s * qd[X] + c * qd[Y], z];
     let omega_yaw = [z, z, qd[PSI]];
-    let omega_r = [qd[PHI], z, qd[PSI]];
+    // Roll about the O line, pitch μ̇ = μφ φ̇ + μδ δ̇ about the rear axle.
+    let mu_dot = pose.mu_phi * qd[PHI] + pose.mu_delta * qd[DELTA];
+    let omega_r = add([qd[PHI], z, qd[PSI]], scale(pose.pitch_axis, mu_dot));
     let omega_f = add(omega_r, scale(vec3::col(&pose.r3, 2), qd[DELTA]));
     let omega_r_body = vec3::mul_t(&pose.r2, omega_r);
     let omega_f_body = vec3::mul_t(&pose.r4, omega_f);
-    let v_gr = add(v_a, cross(omega_r, pose.gr));
-    let v_h = add(v_a, cross(omega_r, pose.h));
+    // Velocity of the rear-frame point at A: Cr moves with the rolled frame
+    // (v_A + ω_roll ∧ Cr − φ̇ X1 ∧ O), the rear frame turns about Cr at ωr.
+    let v_o = sub(
+        sub(v_a, scale(cross(lift([1.0, 0.0, 0.0]), pose.o_r), qd[PHI])),
+        scale(cross(pose.pitch_axis, pose.cr), mu_dot),
+    );
+    let v_gr = add(v_o, cross(omega_r, pose.gr));
+    let v_h = add(v_o, cross(omega_r, pose.h));
     let v_gf = add(v_h, cross(omega_f, sub(pose.gf, pose.h)));
-    let v_cr = add(v_a, cross(omega_r, pose.cr));
+    let v_cr = add(v_o, cross(omega_r, pose.cr));
     let v_cf = add(v_h, cross(omega_f, sub(pose.cf, pose.h)));
     let omega_wr = add(omega_r, scale(vec3::col(&pose.r2, 1), qd[THETA_R]));
     let omega_wf = add(omega_f, scale(pose.n_f, qd[THETA_F]));
     let v_p_material = add(v_cr, cross(omega_wr, sub(pose.p, pose.cr)));
     let v_s_material = add(v_cf, cross(omega_wf, sub(pose.s, pose.cf)));
     let v_p = add(v_a, cross(omega_yaw, pose.p));
-    // S = Cf + Rf u, u = w/|w|, w = ẑ − (ẑ·n) n, ṅ = ωf ∧ n.
+    // S = Cf + (Rf − ρf) u + ρf ẑ, u = w/|w|, w = ẑ − (ẑ·n) n, ṅ = ωf ∧ n.
     let zh = down::<S>();
     let n = pose.n_f;
     let n_dot = cross(omega_f, n);
@@ -177,8 +200,12 @@ pub fn rates<S: Scalar>(m: &Model, pose: &Pose<S>, qd: &[S; N_DOF]) -> Rates<S> 
         sub(w_dot, scale(pose.u_f, dot(pose.u_f, w_dot))),
         pose.w_f.recip(),
     );
-    let v_s = add(v_cf, scale(u_dot, S::from(m.vehicle.geometry.front_radius)));
-    let v_cp = add(v_a, cross(omega_r, pose.cp));
+    let (_, rho_f) = m.crown_radii();
+    let v_s = add(
+        v_cf,
+        scale(u_dot, S::from(m.vehicle.geometry.front_radius - rho_f)),
+    );
+    let v_cp = add(v_o, cross(omega_r, pose.cp));
     Rates {
         v_a,
         omega_r,
@@ -277,6 +304,11 @@ impl<S: Scalar> Pose<S> {
             n_f: self.n_f.map(&f),
             u_f: self.u_f.map(&f),
             w_f: f(self.w_f),
+            o_r: self.o_r.map(&f),
+            pitch_axis: self.pitch_axis.map(&f),
+            mu: f(self.mu),
+            mu_phi: f(self.mu_phi),
+            mu_delta: f(self.mu_delta),
         }
     }
 }

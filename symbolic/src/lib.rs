@@ -18,9 +18,11 @@ pub mod integrate;
 pub mod kinematics;
 pub mod linearize;
 pub mod model;
+pub mod pitch;
 pub mod sim;
+pub mod torus;
 pub mod trim;
 pub mod vec3;
 
 pub use coords::{Inputs, N_DOF, State};
-pub use model::{ForceModel, LoadModel, Model, Options};
+pub use model::{FrontContact, ForceModel, LoadModel, Model, Options, OptionsError, TireShape};

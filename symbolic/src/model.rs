@@ -29,7 +29,36 @@ pub enum LoadModel {
     QuasiStaticTransfer,
 }
 
+/// Cross-section of the tires.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TireShape {
+    /// Thin discs of radius Ri (the paper's model).
+    #[default]
+    Thin,
+    /// Tori: centre circle of radius Ri − ρi in the wheel plane, tube radius
+    /// ρi (`geometry.{rear,front}_crown_radius`); see [`crate::torus`].
+    Toroidal,
+}
+
+/// How the front contact is held on the road.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FrontContact {
+    /// No pitch freedom (the paper): the front contact point is the lowest
+    /// point of the front wheel, which may sit slightly off the road.
+    #[default]
+    Free,
+    /// A pitch angle μ(φ, δ) of the whole machine about the rear axle puts the
+    /// front wheel's lowest point exactly on the road (holonomic constraint,
+    /// solved by Newton; see [`crate::pitch`]).
+    Exact,
+}
+
 /// Modelling options; the defaults are the exact model with the paper's loads.
+///
+/// The toroidal model is [`Options::toroidal`]:
+/// `Options { tire_shape: TireShape::Toroidal, front_contact: FrontContact::Exact, ..Options::default() }`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Options {
     pub forces: ForceModel,
@@ -42,6 +71,12 @@ pub struct Options {
     pub aero: bool,
     /// Gravity on.
     pub gravity: bool,
+    /// Tire cross-section (thin disc or torus).
+    #[serde(default)]
+    pub tire_shape: TireShape,
+    /// Front contact held on the road by a pitch constraint, or not.
+    #[serde(default)]
+    pub front_contact: FrontContact,
 }
 
 impl Default for Options {
@@ -53,7 +88,39 @@ impl Default for Options {
             damper: true,
             aero: true,
             gravity: true,
+            tire_shape: TireShape::Thin,
+            front_contact: FrontContact::Free,
         }
+    }
+}
+
+/// Option sets the model does not implement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum OptionsError {
+    /// The paper's printed generalized forces (2)–(6) are thin-disc formulas.
+    #[error("the paper force model (eqs. 2-6) is for thin discs; use forces = exact with toroidal tires")]
+    PaperForcesNeedThinTires,
+}
+
+impl Options {
+    /// The recommended toroidal model: torus tires, the front contact held on
+    /// the road by the pitch constraint, everything else default.
+    pub fn toroidal() -> Self {
+        Self {
+            tire_shape: TireShape::Toroidal,
+            front_contact: FrontContact::Exact,
+            ..Self::default()
+        }
+    }
+
+    /// Refuse combinations the model does not implement:
+    /// `ForceModel::Paper` with `TireShape::Toroidal` (its eqs. 2–6 place the
+    /// forces on a thin disc; [`Model::new`] would silently use them anyway).
+    pub fn check(&self) -> Result<(), OptionsError> {
+        if self.forces == ForceModel::Paper && self.tire_shape == TireShape::Toroidal {
+            return Err(OptionsError::PaperForcesNeedThinTires);
+        }
+        Ok(())
     }
 }
 
@@ -70,7 +137,8 @@ pub struct Model {
 }
 
 impl Model {
-    /// Build the model of a validated vehicle.
+    /// Build the model of a validated vehicle. Options are taken as given;
+    /// call [`Options::check`] first to refuse unimplemented combinations.
     pub fn new(vehicle: &Vehicle, options: Options) -> Self {
         let g = &vehicle.geometry;
         let d = vehicle.fork_offset();
@@ -110,6 +178,18 @@ impl Model {
         State {
             q: [0.0; N_DOF],
             qd,
+        }
+    }
+
+    /// Crown radii (ρr, ρf) the kinematics uses [m]: the vehicle's with
+    /// toroidal tires, zero with thin discs.
+    pub fn crown_radii(&self) -> (f64, f64) {
+        match self.options.tire_shape {
+            TireShape::Thin => (0.0, 0.0),
+            TireShape::Toroidal => {
+                let g = &self.vehicle.geometry;
+                (g.rear_crown_radius, g.front_crown_radius)
+            }
         }
     }
 
