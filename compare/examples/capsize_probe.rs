@@ -9,8 +9,13 @@
 //!
 //! ```sh
 //! cargo run --release -p compare --example capsize_probe -- \
-//!     [--vehicle fixtures/vehicles/paper_awd.toml] [--speeds 15] [--pulse -2]
+//!     [--vehicle fixtures/vehicles/paper_awd.toml] [--speeds 15] [--pulse -2] \
+//!     [--only symbolic,equivalent,+torus,...]
 //! ```
+//!
+//! With `--manoeuvre FILE` (a manoeuvre or sweep file) it runs that file
+//! instead on the same models and prints the peak and final roll and the
+//! status of each run: the check that a manoeuvre completes on every model.
 
 use std::path::Path;
 
@@ -151,6 +156,9 @@ fn main() -> Result<()> {
     let pulse: f64 = arg("--pulse").unwrap_or_else(|| "-2".into()).parse()?;
     let only = arg("--only");
     let vehicle = Vehicle::from_file(&path)?;
+    if let Some(file) = arg("--manoeuvre") {
+        return run_file(&vehicle, &file, only.as_deref());
+    }
     println!("# vehicle {path}, pulse {pulse} N m over {PULSE_T0_S}-{PULSE_T1_S} s");
     println!(
         "{:<16} {:>6} {:>10} {:>10} {:>10} {:>10}",
@@ -187,6 +195,64 @@ fn print_row(name: &str, speed: f64, r: &run::RunResult) {
     let rate = slope.map_or_else(|| "-".to_string(), |s| format!("{s:+.3}"));
     println!(
         "{name:<16} {speed:>6.1} {rate:>10} {p15:>10.3} {p12:>10.3} {:>10}",
+        r.status
+    );
+}
+
+/// Whether `name` is selected by `--only`.
+fn selected(only: Option<&str>, name: &str) -> bool {
+    only.is_none_or(|o| o.split(',').any(|n| n == name))
+}
+
+/// Run a manoeuvre or sweep file on every selected model.
+fn run_file(vehicle: &Vehicle, file: &str, only: Option<&str>) -> Result<()> {
+    let text = std::fs::read_to_string(file).with_context(|| file.to_string())?;
+    let points: Vec<Manoeuvre> = if compare::awd::is_sweep_text(&text) {
+        let sw = compare::awd::SweepManoeuvre::from_file(file)?;
+        (0..sw.sweep.front_split.len())
+            .filter_map(|i| sw.point(i))
+            .collect()
+    } else {
+        vec![Manoeuvre::from_file(file)?]
+    };
+    println!(
+        "{:<28} {:<16} {:>9} {:>9} {:>9} {:>9} {:>8}",
+        "manoeuvre", "model", "peak_deg", "end_deg", "endV_mps", "status", "t_fail"
+    );
+    for m in &points {
+        if selected(only, "symbolic") {
+            let model = Model::new(vehicle, Options::default());
+            let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
+            let r = run::run(&mut plant, m, vehicle.drive.front_split);
+            print_file_row(&m.name, "symbolic", &r);
+        }
+        for (name, config) in chain() {
+            if !selected(only, name) {
+                continue;
+            }
+            let mut plant = MultibodyPlant::new(vehicle, &config, &m.initial)?;
+            let r = run::run(&mut plant, m, vehicle.drive.front_split);
+            print_file_row(&m.name, name, &r);
+        }
+    }
+    Ok(())
+}
+
+fn print_file_row(manoeuvre: &str, name: &str, r: &run::RunResult) {
+    let peak = r
+        .samples
+        .iter()
+        .map(|s| s.observation.roll.abs())
+        .fold(0.0, f64::max)
+        .to_degrees();
+    let last = r.samples.last().map(|s| s.observation);
+    let end = last.map_or(f64::NAN, |o| o.roll.to_degrees());
+    let speed = last.map_or(f64::NAN, |o| o.speed);
+    let t_fail = r
+        .failure_time_s
+        .map_or_else(|| "-".to_string(), |t| format!("{t:.2}"));
+    println!(
+        "{manoeuvre:<28} {name:<16} {peak:>9.2} {end:>9.2} {speed:>9.2} {:>9} {t_fail:>8}",
         r.status
     );
 }
