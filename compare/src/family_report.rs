@@ -99,3 +99,84 @@ fn find<'a>(rows: &'a [FamilyRow], model: &str) -> Option<&'a FamilyRow> {
 fn signed(x: Option<f64>, d: usize) -> String {
     x.map_or("—".to_string(), |v| format!("{v:+.d$}"))
 }
+
+/// The compared modes of every model at one speed, as a table.
+pub fn modes_markdown(all: &[crate::family_modes::ModelModes]) -> String {
+    use crate::family_modes::{COMPARED_MODES, find};
+    let mut o = String::new();
+    let Some(speed) = all.first().map(|m| m.speed_mps) else {
+        return o;
+    };
+    let _ = writeln!(
+        o,
+        "\n## Modes of every model at {speed} m/s (straight running)\n"
+    );
+    let _ = writeln!(
+        o,
+        "Eigenvalues λ = re ± i·im [1/s]: the symbolic models from their exact \
+         linearization, the multibody machines from the engine's own step map \
+         (`awd linearize --model multibody`). A capsize re < 0 decays with time \
+         constant −1/re.\n"
+    );
+    let _ = writeln!(o, "| model | capsize | weave | wobble | status |");
+    let _ = writeln!(o, "|---|---:|---:|---:|---|");
+    for m in all {
+        let cells: Vec<String> = COMPARED_MODES
+            .iter()
+            .map(|mode| match find(all, &m.model, mode) {
+                Some(v) if v.im.abs() > 0.0 => format!("{:.3} ± {:.2}i", v.re, v.im),
+                Some(v) => format!("{:.3}", v.re),
+                None => "—".to_string(),
+            })
+            .collect();
+        let _ = writeln!(
+            o,
+            "| `{}` | {} | {} | {} | {} |",
+            m.model,
+            cells[0],
+            cells[1],
+            cells[2],
+            if m.status == crate::run::STATUS_OK {
+                "ok".to_string()
+            } else {
+                m.status.replace('|', "/")
+            }
+        );
+    }
+    o
+}
+
+/// What explains a model-against-model difference on an open-loop
+/// manoeuvre: the steady-turn step between the two (the lean a given steering
+/// torque holds) and their capsize rates (how fast the roll settles there).
+pub fn explain_pair(
+    candidate: &str,
+    reference: &str,
+    rows: &[FamilyRow],
+    modes: &[crate::family_modes::ModelModes],
+) -> String {
+    let mut parts = Vec::new();
+    if let (Some(c), Some(r)) = (find(rows, candidate), find(rows, reference)) {
+        if let (Some(tc), Some(tr), Some(pc), Some(pr)) =
+            (c.steer_torque_nm, r.steer_torque_nm, c.roll_rad, r.roll_rad)
+        {
+            parts.push(format!(
+                "in the steady turn `{candidate}` needs {:.3} N m of steering torque at {:.2}° of \
+                 roll, `{reference}` {:.3} N m at {:.2}°",
+                tc.mean,
+                pc.mean.to_degrees(),
+                tr.mean,
+                pr.mean.to_degrees()
+            ));
+        }
+    }
+    let cap = |m: &str| crate::family_modes::find(modes, m, "capsize").map(|v| v.re);
+    if let (Some(a), Some(b)) = (cap(candidate), cap(reference)) {
+        parts.push(format!(
+            "capsize λ = {a:.3} vs {b:.3} 1/s (roll settles in ≈ {:.1} vs {:.1} s)",
+            if a < 0.0 { -1.0 / a } else { f64::INFINITY },
+            if b < 0.0 { -1.0 / b } else { f64::INFINITY },
+        ));
+    }
+    parts.join("; ")
+}

@@ -15,6 +15,7 @@
 pub mod awd;
 pub mod comparison;
 pub mod controls;
+pub mod family_modes;
 pub mod family_report;
 pub mod figures;
 pub mod manoeuvre;

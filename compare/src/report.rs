@@ -558,6 +558,9 @@ pub struct SuiteSummary {
     /// The steady turn of the [`STEADY_TURN`] manoeuvre on every member of
     /// the model family (`crate::steady_family`); null without that manoeuvre.
     pub steady_family: Option<SteadyFamily>,
+    /// Capsize, weave and wobble of every family member at the steady
+    /// turn's speed (`crate::family_modes`); empty without that manoeuvre.
+    pub family_modes: Vec<crate::family_modes::ModelModes>,
     /// Figures of the whole suite, relative to the output directory.
     pub figures: Vec<String>,
 }
@@ -741,6 +744,15 @@ impl Suite {
             root_locus(&model, &self.config.root_locus_speeds_mps);
         let root_locus_wall_s = started.elapsed().as_secs_f64();
         let steady_family = self.steady_family();
+        let thin = self.config.symbolic_options;
+        let family_modes = steady_family.as_ref().map_or_else(Vec::new, |f| {
+            crate::family_modes::family_modes(
+                &self.vehicle,
+                thin,
+                toroidal_options(thin),
+                f.speed_mps,
+            )
+        });
         let mut errors = Vec::new();
         let manoeuvres = self
             .entries
@@ -770,6 +782,7 @@ impl Suite {
             root_locus,
             root_locus_failures,
             steady_family,
+            family_modes,
             figures: Vec::new(),
         };
         let mut run = SuiteRun {
@@ -1744,6 +1757,37 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
                 }
             }
         }
+        if let Some(f) = &summary.steady_family {
+            let _ = writeln!(
+                o,
+                "\nWhat explains them (steady-turn family table and modes at {} m/s above):\n",
+                f.speed_mps
+            );
+            for c in &m.comparisons {
+                let Ok(x) = &c.result else { continue };
+                let why = crate::family_report::explain_pair(
+                    &x.candidate,
+                    &x.reference,
+                    &f.rows,
+                    &summary.family_modes,
+                );
+                let _ = writeln!(
+                    o,
+                    "- {} `{}` vs `{}`: roll RMS {} of the reference's peak; {}.",
+                    c.case,
+                    x.candidate,
+                    x.reference,
+                    x.roll
+                        .rms_normalized
+                        .map_or("—".to_string(), |r| format!("{:.1} %", 100.0 * r)),
+                    if why.is_empty() {
+                        "—".to_string()
+                    } else {
+                        why
+                    }
+                );
+            }
+        }
     }
     for sw in &m.sweeps {
         let _ = writeln!(
@@ -1885,6 +1929,7 @@ pub fn report_markdown(s: &SuiteSummary) -> String {
             f.yaw_rate_radps,
         ));
     }
+    o.push_str(&crate::family_report::modes_markdown(&s.family_modes));
     for m in &s.manoeuvres {
         let _ = writeln!(o);
         o.push_str(&manoeuvre_markdown(s, m, ""));

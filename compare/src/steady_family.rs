@@ -180,7 +180,8 @@ fn steady(samples: &[Sample], from_s: f64, f: impl Fn(&Sample) -> f64) -> Option
     })
 }
 
-fn multibody_config(member: Member) -> multibody::Config {
+/// The multibody configuration of a multibody member (the full machine otherwise).
+pub fn multibody_config(member: Member) -> multibody::Config {
     match member {
         Member::MultibodyEquivalent => multibody::Config::equivalent(),
         Member::MultibodyTorusEquivalent => multibody::Config::equivalent_torus(),
