@@ -25,4 +25,4 @@ pub mod trim;
 pub mod vec3;
 
 pub use coords::{Inputs, N_DOF, State};
-pub use model::{FrontContact, ForceModel, LoadModel, Model, Options, OptionsError, TireShape};
+pub use model::{ForceModel, FrontContact, LoadModel, Model, Options, OptionsError, TireShape};

@@ -98,7 +98,9 @@ impl Default for Options {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 pub enum OptionsError {
     /// The paper's printed generalized forces (2)–(6) are thin-disc formulas.
-    #[error("the paper force model (eqs. 2-6) is for thin discs; use forces = exact with toroidal tires")]
+    #[error(
+        "the paper force model (eqs. 2-6) is for thin discs; use forces = exact with toroidal tires"
+    )]
     PaperForcesNeedThinTires,
 }
 

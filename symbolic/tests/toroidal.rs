@@ -86,12 +86,24 @@ fn contacts_are_the_lowest_points_of_the_tori_and_exact_holds_the_front_on_the_r
             let rear = torus_lowest_point(p.cr, &p.r2, g.rear_radius, g.rear_crown_radius);
             let front = torus_lowest_point(p.cf, &p.r4, g.front_radius, g.front_crown_radius);
             for k in 0..3 {
-                assert!((rear[k] - p.p[k]).abs() < 1e-6, "rear {rear:?} vs {:?}", p.p);
-                assert!((front[k] - p.s[k]).abs() < 1e-6, "front {front:?} vs {:?}", p.s);
+                assert!(
+                    (rear[k] - p.p[k]).abs() < 1e-6,
+                    "rear {rear:?} vs {:?}",
+                    p.p
+                );
+                assert!(
+                    (front[k] - p.s[k]).abs() < 1e-6,
+                    "front {front:?} vs {:?}",
+                    p.s
+                );
             }
             assert!((rear[2] - p.p[2]).abs() < 1e-12, "rear height");
             assert!((front[2] - p.s[2]).abs() < 1e-12, "front height");
-            assert!(p.p[2].abs() < 1e-15, "rear contact off the road: {}", p.p[2]);
+            assert!(
+                p.p[2].abs() < 1e-15,
+                "rear contact off the road: {}",
+                p.p[2]
+            );
             match contact {
                 FrontContact::Exact => {
                     assert!(p.s[2].abs() < 1e-12, "front gap {} m", p.s[2])
@@ -285,16 +297,22 @@ fn velocities_are_the_time_derivatives_of_the_positions() {
             }
             // Angular velocities from Ṙ Rᵀ of the inertial orientations.
             for (name, get, w) in [
-                ("rear", (|p: &Pose<f64>| p.r2) as fn(&Pose<f64>) -> M3<f64>, r.omega_r),
+                (
+                    "rear",
+                    (|p: &Pose<f64>| p.r2) as fn(&Pose<f64>) -> M3<f64>,
+                    r.omega_r,
+                ),
                 ("front", |p: &Pose<f64>| p.r4, r.omega_f),
             ] {
                 let rot = |q: &[f64; 7], m3: M3<f64>| -> M3<f64> {
-                    let cols: [V3<f64>; 3] = std::array::from_fn(|j| to_inertial(q[2], col(&m3, j)));
+                    let cols: [V3<f64>; 3] =
+                        std::array::from_fn(|j| to_inertial(q[2], col(&m3, j)));
                     std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i]))
                 };
                 let (ra, rb, r0) = (rot(&qa, get(&pa)), rot(&qb, get(&pb)), rot(&q, get(&p)));
-                let rd: M3<f64> =
-                    std::array::from_fn(|i| std::array::from_fn(|j| (ra[i][j] - rb[i][j]) / (2.0 * h)));
+                let rd: M3<f64> = std::array::from_fn(|i| {
+                    std::array::from_fn(|j| (ra[i][j] - rb[i][j]) / (2.0 * h))
+                });
                 // Ω = Ṙ Rᵀ, ω = (Ω32, Ω13, Ω21).
                 let om = |i: usize, j: usize| (0..3).map(|k| rd[i][k] * r0[j][k]).sum::<f64>();
                 let fd = [om(2, 1), om(0, 2), om(1, 0)];
