@@ -375,7 +375,7 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     output::prepare_dir(&a.out)?;
     let result = match a.model {
         ModelKind::Symbolic => run_symbolic(
-            &Model::new(&vehicle, Options::default()),
+            &Model::new(&vehicle, manoeuvre.symbolic_options(Options::default())),
             &manoeuvre,
             a.json,
         ),

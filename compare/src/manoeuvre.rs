@@ -120,6 +120,11 @@ pub struct Manoeuvre {
     /// Closed-loop rider.
     #[serde(default)]
     pub rider: RiderSpec,
+    /// Vertical loads of the symbolic model in this manoeuvre
+    /// (`"static"` or `"quasi_static_transfer"`); absent: the suite's
+    /// choice (the paper's constant loads). The multibody has its own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub load_model: Option<symbolic::LoadModel>,
 }
 
 fn default_control_rate() -> f64 {
@@ -315,6 +320,15 @@ fn is_whole(x: f64) -> bool {
 }
 
 impl Manoeuvre {
+    /// The symbolic model's options for this manoeuvre: `base` with the
+    /// manoeuvre's `load_model`, if it sets one.
+    pub fn symbolic_options(&self, base: symbolic::Options) -> symbolic::Options {
+        symbolic::Options {
+            loads: self.load_model.unwrap_or(base.loads),
+            ..base
+        }
+    }
+
     /// Read, parse and validate a manoeuvre file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self, ManoeuvreError> {
         let path = path.as_ref();

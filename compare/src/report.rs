@@ -307,7 +307,7 @@ pub fn run_model(
     let split = vehicle.drive.front_split;
     match model {
         SYMBOLIC => {
-            let m = Model::new(vehicle, config.symbolic_options);
+            let m = Model::new(vehicle, manoeuvre.symbolic_options(config.symbolic_options));
             let mut plant = symbolic_plant(&m, &manoeuvre.initial, config.sim);
             Ok(drive(&mut plant, manoeuvre, split, progress))
         }
@@ -695,10 +695,15 @@ impl Suite {
                 &mut tick,
             )
             .unwrap_or_else(|msg| not_started(&job.manoeuvre, self.vehicle.drive.front_split, msg));
+            // The balances under the loads this job's symbolic run used.
+            let job_model = model.with_options(job.manoeuvre.symbolic_options(*model.options()));
             let balances = result
                 .samples
                 .iter()
-                .map(|s| s.state.map(|st| balance::detail(&model, &st, &s.inputs)))
+                .map(|s| {
+                    s.state
+                        .map(|st| balance::detail(&job_model, &st, &s.inputs))
+                })
                 .collect();
             JobRun {
                 job: job.clone(),
