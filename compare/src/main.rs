@@ -417,12 +417,12 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
         ModelKind::Symbolic => run_symbolic(
             &Model::new(
                 &vehicle,
-                symbolic_options(
+                manoeuvre.symbolic_options(symbolic_options(
                     a.tire_shape
                         .map(Into::into)
                         .or(manoeuvre.tire_shape)
                         .unwrap_or_default(),
-                ),
+                )),
             ),
             &manoeuvre,
             a.json,
