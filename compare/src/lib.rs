@@ -19,6 +19,7 @@ pub mod figures;
 pub mod manoeuvre;
 pub mod mcap_log;
 pub mod modal_report;
+pub mod multibody_locus;
 pub mod multibody_plant;
 pub mod output;
 pub mod plant;

@@ -91,6 +91,15 @@ struct LinearizeArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
+    /// Which model to linearize (the multibody numerically, from its step map).
+    #[arg(long, value_enum, default_value = "symbolic")]
+    model: ModelKind,
+    /// Multibody only: the equivalence configuration (thin tires).
+    #[arg(long, conflicts_with = "torus_equivalent")]
+    equivalent: bool,
+    /// Multibody only: the equivalence configuration with toroidal tires.
+    #[arg(long)]
+    torus_equivalent: bool,
 }
 
 /// Which model runs the manoeuvre.
@@ -295,6 +304,12 @@ fn cmd_linearize(a: &LinearizeArgs) -> Result<()> {
         )?;
     }
     let vehicle = load_vehicle(&a.vehicle)?;
+    if a.model == ModelKind::Multibody {
+        return linearize_multibody(a, &vehicle);
+    }
+    if a.equivalent || a.torus_equivalent {
+        bail!("--equivalent and --torus-equivalent apply to --model multibody only");
+    }
     let model = Model::new(&vehicle, Options::default());
     let mut speeds = Vec::with_capacity(a.speeds.len());
     for &v in &a.speeds {
@@ -306,7 +321,40 @@ fn cmd_linearize(a: &LinearizeArgs) -> Result<()> {
             ..SpeedModes::from(&l)
         });
     }
-    let report = ModalReport { speeds };
+    let report = ModalReport {
+        model: ModelKind::Symbolic.name().to_string(),
+        speeds,
+    };
+    if a.json {
+        print_json(&report, true)
+    } else {
+        print!("{}", report.table());
+        Ok(())
+    }
+}
+
+/// `awd linearize --model multibody`: the rapier machine's own modes.
+fn linearize_multibody(a: &LinearizeArgs, vehicle: &Vehicle) -> Result<()> {
+    let (config, name) = if a.equivalent {
+        (multibody::Config::equivalent(), "multibody_equivalent")
+    } else if a.torus_equivalent {
+        (
+            multibody::Config::equivalent_torus(),
+            "multibody_torus_equivalent",
+        )
+    } else {
+        (multibody::Config::default(), "multibody")
+    };
+    let mut speeds = Vec::with_capacity(a.speeds.len());
+    for &v in &a.speeds {
+        let l = multibody::modes::straight(vehicle, &config, v)
+            .with_context(|| format!("multibody straight running at {v} m/s"))?;
+        speeds.push(SpeedModes::from(&l));
+    }
+    let report = ModalReport {
+        model: name.to_string(),
+        speeds,
+    };
     if a.json {
         print_json(&report, true)
     } else {

@@ -13,8 +13,9 @@ pub struct EigenReport {
     pub re: f64,
     /// Imaginary part [rad/s].
     pub im: f64,
-    /// Mode name from the eigenvector and frequency.
-    pub mode: Mode,
+    /// Mode name from the eigenvector and frequency (snake_case, as the
+    /// model's `Mode` enum serialises it).
+    pub mode: String,
     /// Damping ratio ζ = −re/|λ| [-].
     pub damping: f64,
     /// Damped frequency im/2π [Hz].
@@ -26,7 +27,7 @@ impl From<&Eigen> for EigenReport {
         Self {
             re: e.re,
             im: e.im,
-            mode: e.mode,
+            mode: mode_name(e.mode).to_string(),
             damping: e.damping,
             frequency_hz: e.frequency_hz,
         }
@@ -51,15 +52,58 @@ impl From<&Linearization> for SpeedModes {
     }
 }
 
+impl From<&multibody::modes::Eigen> for EigenReport {
+    fn from(e: &multibody::modes::Eigen) -> Self {
+        Self {
+            re: e.re,
+            im: e.im,
+            mode: multibody_mode_name(e.mode).to_string(),
+            damping: e.damping,
+            frequency_hz: e.frequency_hz,
+        }
+    }
+}
+
+impl From<&multibody::modes::Linearization> for SpeedModes {
+    fn from(l: &multibody::modes::Linearization) -> Self {
+        Self {
+            speed_mps: l.speed,
+            eigenvalues: l.eigen.iter().map(EigenReport::from).collect(),
+        }
+    }
+}
+
+/// Snake-case name of a multibody mode, as in the JSON.
+pub fn multibody_mode_name(m: multibody::modes::Mode) -> &'static str {
+    use multibody::modes::Mode as M;
+    match m {
+        M::Weave => "weave",
+        M::Wobble => "wobble",
+        M::Capsize => "capsize",
+        M::Bounce => "bounce",
+        M::Pitch => "pitch",
+        M::WheelHop => "wheel_hop",
+        M::Suspension => "suspension",
+        M::Relaxation => "relaxation",
+        M::WheelSpin => "wheel_spin",
+        M::Longitudinal => "longitudinal",
+        M::Other => "other",
+    }
+}
+
 /// The whole `awd linearize` answer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModalReport {
+    /// The model linearized: `symbolic`, `multibody`,
+    /// `multibody_equivalent` or `multibody_torus_equivalent`.
+    #[serde(default)]
+    pub model: String,
     /// One entry per requested speed, in the order asked.
     pub speeds: Vec<SpeedModes>,
 }
 
 /// Snake-case name of a mode, as in the JSON.
-fn mode_name(m: Mode) -> &'static str {
+pub fn mode_name(m: Mode) -> &'static str {
     match m {
         Mode::Weave => "weave",
         Mode::Wobble => "wobble",
@@ -89,7 +133,7 @@ impl ModalReport {
                     e.im,
                     e.damping,
                     e.frequency_hz,
-                    mode_name(e.mode)
+                    e.mode
                 );
             }
         }

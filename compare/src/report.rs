@@ -207,6 +207,8 @@ pub struct SuiteConfig {
     pub sim: SimConfig,
     /// Speeds of the root locus [m/s]; empty for none.
     pub root_locus_speeds_mps: Vec<f64>,
+    /// Speeds of the multibody machines' root locus [m/s]; empty for none.
+    pub multibody_root_locus_speeds_mps: Vec<f64>,
 }
 
 /// The symbolic options of the workbench: the paper's model, constant
@@ -236,6 +238,8 @@ impl SuiteConfig {
             symbolic_options: workbench_symbolic_options(),
             sim: SimConfig::default(),
             root_locus_speeds_mps: root_locus_speeds(),
+            multibody_root_locus_speeds_mps:
+                crate::multibody_locus::MULTIBODY_LOCUS_SPEEDS_MPS.to_vec(),
         }
     }
 
@@ -248,6 +252,7 @@ impl SuiteConfig {
             symbolic_options: workbench_symbolic_options(),
             sim: SimConfig::default(),
             root_locus_speeds_mps: Vec::new(),
+            multibody_root_locus_speeds_mps: Vec::new(),
         }
     }
 }
@@ -549,6 +554,10 @@ pub struct SuiteSummary {
     pub root_locus: Vec<RootLocusPoint>,
     /// Speeds where straight running could not be trimmed, with why [m/s].
     pub root_locus_failures: Vec<(f64, String)>,
+    /// Weave, wobble and capsize of the multibody machines (equivalent,
+    /// torus-equivalent, full), from their own step maps.
+    #[serde(default)]
+    pub multibody_root_locus: Vec<crate::multibody_locus::ModelLocus>,
     /// Figures of the whole suite, relative to the output directory.
     pub figures: Vec<String>,
 }
@@ -710,6 +719,10 @@ impl Suite {
         let started = Instant::now();
         let (root_locus, root_locus_failures) =
             root_locus(&model, &self.config.root_locus_speeds_mps);
+        let multibody_root_locus = crate::multibody_locus::multibody_root_locus(
+            &self.vehicle,
+            &self.config.multibody_root_locus_speeds_mps,
+        );
         let root_locus_wall_s = started.elapsed().as_secs_f64();
         let mut errors = Vec::new();
         let manoeuvres = self
@@ -739,6 +752,7 @@ impl Suite {
             manoeuvres,
             root_locus,
             root_locus_failures,
+            multibody_root_locus,
             figures: Vec::new(),
         };
         let mut run = SuiteRun {
@@ -1359,7 +1373,18 @@ fn figure_plan(run: &SuiteRun) -> Vec<PlannedFigure> {
     if !run.summary.root_locus.is_empty() {
         plan.push(PlannedFigure {
             stem: "root_locus".to_string(),
-            figure: figs::root_locus_figure(&run.summary.root_locus, SYMBOLIC),
+            figure: if run.summary.multibody_root_locus.is_empty() {
+                figs::root_locus_figure(&run.summary.root_locus, SYMBOLIC)
+            } else {
+                let mut models = vec![(SYMBOLIC.to_string(), run.summary.root_locus.clone())];
+                models.extend(
+                    run.summary
+                        .multibody_root_locus
+                        .iter()
+                        .map(|l| (l.model.clone(), l.points.clone())),
+                );
+                crate::multibody_locus::family_figure(&models)
+            },
             shows: Vec::new(),
         });
     }
@@ -1815,6 +1840,7 @@ pub fn report_markdown(s: &SuiteSummary) -> String {
         );
         let _ = writeln!(o, "![root locus]({FIGURES_DIR}/root_locus.svg)\n");
     }
+    o.push_str(&crate::multibody_locus::markdown(&s.multibody_root_locus));
     for m in &s.manoeuvres {
         let _ = writeln!(o);
         o.push_str(&manoeuvre_markdown(s, m, ""));

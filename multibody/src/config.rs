@@ -83,12 +83,16 @@ pub struct Config {
     /// The road surface and its friction.
     pub road: Road,
     /// The equivalence configuration with the symbolic model. When true it
-    /// forces: suspension locked, thin tires (crown radius 0 in the contact
-    /// geometry), radial stiffness × [`EQUIVALENT_RADIAL_STIFFNESS_SCALE`]
+    /// forces: suspension locked, radial stiffness × [`EQUIVALENT_RADIAL_STIFFNESS_SCALE`]
     /// with [`EQUIVALENT_RADIAL_DAMPING_RATIO`] of critical damping,
     /// relaxation off, the paper's tire law. `tire_loads` and
     /// `drag_at_ground` stay as set ([`Config::equivalent`] sets both).
     pub equivalent: bool,
+    /// Thin tires: crown radius 0 in the contact geometry (the paper's
+    /// knife-edge disc) instead of the vehicle file's toroidal crown radii.
+    /// [`Config::equivalent`] sets it; [`Config::equivalent_torus`] does not.
+    #[serde(default)]
+    pub thin_tires: bool,
     /// Which vertical load the tire law is given.
     pub tire_loads: TireLoads,
     /// Apply the drag at the ground point below the centre of pressure (on
@@ -115,6 +119,7 @@ impl Default for Config {
             dampers: true,
             road: Road::default(),
             equivalent: false,
+            thin_tires: false,
             tire_loads: TireLoads::Dynamic,
             drag_at_ground: false,
             capsize_roll_rad: DEFAULT_CAPSIZE_ROLL_RAD,
@@ -125,9 +130,20 @@ impl Default for Config {
 
 impl Config {
     /// The equivalence configuration: what the symbolic 7-DOF model assumes
-    /// (see the `equivalent` field), with constant static loads in the tire
-    /// law and the drag applied at the ground.
+    /// (see the `equivalent` field), thin tires, with constant static loads
+    /// in the tire law and the drag applied at the ground.
     pub fn equivalent() -> Self {
+        Self {
+            thin_tires: true,
+            ..Self::equivalent_torus()
+        }
+    }
+
+    /// [`Config::equivalent`] with the vehicle file's toroidal crown radii
+    /// kept in the contact geometry: the machine a toroidal-tire symbolic
+    /// model is to be compared with (suspension locked, the paper's law,
+    /// stiff radial tires, constant loads, no relaxation).
+    pub fn equivalent_torus() -> Self {
         Self {
             equivalent: true,
             suspension: Suspension::Locked,

@@ -43,6 +43,7 @@ pub mod joints;
 pub mod layout;
 pub mod linalg;
 pub mod machine;
+pub mod modes;
 pub mod observe;
 pub mod road;
 pub mod slip;

@@ -155,7 +155,7 @@ impl Machine {
                 let mass = static_load / vehicle.gravity;
                 c = EQUIVALENT_RADIAL_DAMPING_RATIO * 2.0 * (k * mass).sqrt();
             }
-            let crown = match (w, config.equivalent) {
+            let crown = match (w, config.thin_tires) {
                 (_, true) => 0.0,
                 (WheelId::Rear, false) => g.rear_crown_radius,
                 (WheelId::Front, false) => g.front_crown_radius,
@@ -345,7 +345,7 @@ impl Machine {
             .expect("machine multibody")
     }
 
-    fn multibody_mut(&mut self) -> &mut rapier3d_f64::prelude::Multibody {
+    pub(crate) fn multibody_mut(&mut self) -> &mut rapier3d_f64::prelude::Multibody {
         self.engine
             .sets
             .multibody_joints
@@ -367,7 +367,7 @@ impl Machine {
         self.multibody().generalized_velocity()[d.index]
     }
 
-    fn set_coords(&mut self, targets: &[(Option<Dof>, f64)]) {
+    pub(crate) fn set_coords(&mut self, targets: &[(Option<Dof>, f64)]) {
         let n = self.multibody().ndofs();
         let mut disp = vec![0.0; n];
         for &(d, q) in targets {

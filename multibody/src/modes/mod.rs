@@ -1,0 +1,278 @@
+//! The machine's own modes about straight running, numerically: settle at
+//! the speed with its own speed loop, take the Jacobian Φ = ∂z(T)/∂z(0) of
+//! the step map over a short horizon T by central differences in the
+//! reduced state z (cyclic X, Y, ψ and spin angles removed, see [`state`]),
+//! and map its eigenvalues μ to continuous time, λ = ln μ / T.
+//!
+//! The result has the shape of the symbolic model's linearization (one
+//! eigenvalue per conjugate pair, im ≥ 0, sorted by real part descending),
+//! with the same JSON names for weave, wobble and capsize. The integrator
+//! is rapier's first-order one at `config.dt_s`: λ carries its O(dt) error.
+
+pub mod jacobian;
+pub mod naming;
+pub mod state;
+
+use rapier3d_f64::na::Complex;
+use serde::{Deserialize, Serialize};
+use vehicle::Vehicle;
+
+use crate::config::Config;
+use crate::error::{BuildError, Failure};
+use crate::machine::Machine;
+use naming::{Participation, Weights};
+pub use state::{Component, StateLayout};
+
+/// Default horizon of the step map [s].
+pub const DEFAULT_HORIZON_S: f64 = 0.01;
+/// Default perturbation, a fraction of each component's characteristic size [-].
+pub const DEFAULT_PERTURBATION: f64 = 1e-4;
+/// Default settling run before the linearization [s].
+pub const DEFAULT_SETTLE_S: f64 = 3.0;
+/// Largest |Im λ| T accepted: below π, or the mode's frequency aliases [rad].
+pub const ALIAS_LIMIT_RAD: f64 = 0.9 * std::f64::consts::PI;
+
+/// Name of a mode, from its eigenvector and frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    /// Low-frequency roll–yaw–steer oscillation.
+    Weave,
+    /// Steer-led oscillation above [`naming::WOBBLE_MIN_HZ`].
+    Wobble,
+    /// Slow roll-led real mode.
+    Capsize,
+    /// Vertical motion of the main frame (on the tires / the suspension).
+    Bounce,
+    /// Pitch of the main frame.
+    Pitch,
+    /// Oscillation led by the suspension travel (unsprung masses on the tires).
+    WheelHop,
+    /// Real mode led by the suspension travel.
+    Suspension,
+    /// Mode led by the relaxed tire slips (tire lag).
+    Relaxation,
+    /// Fast real mode led by the wheel spin rates.
+    WheelSpin,
+    /// Slow mode led by the forward speed.
+    Longitudinal,
+    /// Anything else.
+    Other,
+}
+
+/// One eigenvalue with its mode.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Eigen {
+    /// Real part [1/s].
+    pub re: f64,
+    /// Imaginary part [rad/s].
+    pub im: f64,
+    /// Its name.
+    pub mode: Mode,
+    /// Damping ratio ζ = −re/|λ| [-].
+    pub damping: f64,
+    /// Damped frequency im/2π [Hz].
+    pub frequency_hz: f64,
+}
+
+/// Result of a linearization (the symbolic model's shape).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Linearization {
+    /// Speed of the operating point [m/s].
+    pub speed: f64,
+    /// Eigenvalues, one per conjugate pair (im ≥ 0), sorted by real part descending.
+    pub eigen: Vec<Eigen>,
+}
+
+impl Linearization {
+    /// The first eigenvalue named `mode`, if any.
+    pub fn mode(&self, mode: Mode) -> Option<&Eigen> {
+        self.eigen.iter().find(|e| e.mode == mode)
+    }
+}
+
+/// How the linearization is taken.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Settings {
+    /// Horizon T of the step map, rounded to whole steps [s].
+    pub horizon_s: f64,
+    /// Perturbation as a fraction of each component's size [-].
+    pub perturbation: f64,
+    /// Settling run at the speed before linearizing [s].
+    pub settle_s: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            horizon_s: DEFAULT_HORIZON_S,
+            perturbation: DEFAULT_PERTURBATION,
+            settle_s: DEFAULT_SETTLE_S,
+        }
+    }
+}
+
+/// A linearization with what it was taken from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Analysis {
+    /// The eigenvalues and names.
+    pub linearization: Linearization,
+    /// Reduced state components.
+    pub layout: StateLayout,
+    /// The operating point's reduced state.
+    pub nominal: Vec<f64>,
+    /// Total drive torque holding the speed [N m].
+    pub drive_torque: f64,
+    /// |u − speed| at the end of the settling run [m/s].
+    pub speed_error_mps: f64,
+    /// Horizon actually used (whole steps) [s].
+    pub horizon_s: f64,
+    /// Largest |Im λ| T over the modes [rad]; below π or frequencies alias.
+    pub max_phase_rad: f64,
+    /// The step-map Jacobian, row-major.
+    pub step_map: Vec<Vec<f64>>,
+}
+
+/// Why a linearization failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModesError {
+    /// The machine could not be built.
+    #[error("building the machine: {0}")]
+    Build(#[from] BuildError),
+    /// A setting is out of range.
+    #[error("linearization setting `{field}` = {value}: {rule}")]
+    Setting {
+        /// The field.
+        field: String,
+        /// Its value.
+        value: f64,
+        /// The rule it breaks.
+        rule: String,
+    },
+    /// Straight running failed while settling.
+    #[error("settling in straight running: {0}")]
+    Settle(Failure),
+    /// A perturbed run failed within the horizon.
+    #[error("perturbed run: {0}")]
+    Perturbed(Failure),
+    /// A mode turns by more than [`ALIAS_LIMIT_RAD`] over the horizon.
+    #[error("mode at {im} rad/s aliases over the {horizon_s} s horizon; shorten it")]
+    Aliased {
+        /// Imaginary part [rad/s].
+        im: f64,
+        /// Horizon [s].
+        horizon_s: f64,
+    },
+}
+
+fn setting(field: &str, value: f64, ok: bool, rule: &str) -> Result<(), ModesError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(ModesError::Setting {
+            field: field.into(),
+            value,
+            rule: rule.into(),
+        })
+    }
+}
+
+/// Linearize the machine of `vehicle` in `config` about straight running at
+/// `speed` [m/s], with the default [`Settings`].
+pub fn straight(
+    vehicle: &Vehicle,
+    config: &Config,
+    speed: f64,
+) -> Result<Linearization, ModesError> {
+    analyse(vehicle, config, speed, &Settings::default()).map(|a| a.linearization)
+}
+
+/// Linearize about straight running at `speed` [m/s] with `settings`.
+pub fn analyse(
+    vehicle: &Vehicle,
+    config: &Config,
+    speed: f64,
+    settings: &Settings,
+) -> Result<Analysis, ModesError> {
+    setting(
+        "speed",
+        speed,
+        speed.is_finite() && speed >= crate::slip::MIN_SLIP_SPEED_MPS,
+        "must be a finite speed of at least MIN_SLIP_SPEED_MPS",
+    )?;
+    let h = settings.horizon_s;
+    setting("horizon_s", h, h.is_finite() && h > 0.0, "must be positive")?;
+    let p = settings.perturbation;
+    setting(
+        "perturbation",
+        p,
+        p.is_finite() && p > 0.0 && p < 1.0,
+        "must lie in (0, 1)",
+    )?;
+    let s = settings.settle_s;
+    setting("settle_s", s, s.is_finite() && s >= 0.0, "must not be negative")?;
+    let mut m = Machine::new(vehicle, config)?;
+    let nominal = jacobian::settle(&mut m, speed, settings.settle_s)?;
+    about(&mut m, &nominal, settings)
+}
+
+/// Linearize a machine about an operating point it has settled at
+/// ([`jacobian::settle`]), with the horizon and perturbation of `settings`.
+pub fn about(
+    m: &mut Machine,
+    nominal: &jacobian::Nominal,
+    settings: &Settings,
+) -> Result<Analysis, ModesError> {
+    let (h, p) = (settings.horizon_s, settings.perturbation);
+    let speed = nominal.speed;
+    let dt = m.config.dt_s;
+    let horizon = (h / dt).round().max(1.0) * dt;
+    let phi = jacobian::step_map_jacobian(m, nominal, horizon, p)?;
+    let weights = Weights {
+        speed,
+        length: 0.5 * m.vehicle.wheelbase(),
+        radius: m.tires[0].radius,
+        swingarm_length: m.susp.lever,
+    };
+    let mut raw: Vec<(Complex<f64>, Participation)> = phi
+        .complex_eigenvalues()
+        .iter()
+        .filter(|mu| mu.im >= 0.0)
+        .map(|&mu| {
+            let l = jacobian::continuous(mu, horizon);
+            let x = naming::eigenvector(&phi, mu);
+            (l, naming::participation(&nominal.layout, &x, l, &weights))
+        })
+        .collect();
+    raw.sort_by(|x, y| y.0.re.total_cmp(&x.0.re).then(x.0.im.total_cmp(&y.0.im)));
+    let max_phase_rad = raw.iter().map(|(l, _)| l.im * horizon).fold(0.0, f64::max);
+    let modes = naming::name_modes(&raw);
+    let eigen = raw
+        .iter()
+        .zip(modes)
+        .map(|((l, _), mode)| Eigen {
+            re: l.re,
+            im: l.im,
+            mode,
+            damping: if l.norm() > 0.0 {
+                -l.re / l.norm()
+            } else {
+                0.0
+            },
+            frequency_hz: l.im / (2.0 * std::f64::consts::PI),
+        })
+        .collect();
+    let drive_torque = nominal.inputs.tau_rear + nominal.inputs.tau_front;
+    Ok(Analysis {
+        linearization: Linearization { speed, eigen },
+        layout: nominal.layout.clone(),
+        nominal: nominal.z.clone(),
+        drive_torque,
+        speed_error_mps: nominal.speed_error_mps,
+        horizon_s: horizon,
+        max_phase_rad,
+        step_map: (0..phi.nrows())
+            .map(|i| phi.row(i).iter().copied().collect())
+            .collect(),
+    })
+}
