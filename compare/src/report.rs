@@ -211,6 +211,8 @@ pub struct SuiteConfig {
     pub sim: SimConfig,
     /// Speeds of the root locus [m/s]; empty for none.
     pub root_locus_speeds_mps: Vec<f64>,
+    /// Speeds of the multibody machines' root locus [m/s]; empty for none.
+    pub multibody_root_locus_speeds_mps: Vec<f64>,
 }
 
 /// The symbolic options of the workbench: the paper's model, constant
@@ -259,6 +261,8 @@ impl SuiteConfig {
             symbolic_options: workbench_symbolic_options(),
             sim: SimConfig::default(),
             root_locus_speeds_mps: root_locus_speeds(),
+            multibody_root_locus_speeds_mps:
+                crate::multibody_locus::MULTIBODY_LOCUS_SPEEDS_MPS.to_vec(),
         }
     }
 
@@ -271,6 +275,7 @@ impl SuiteConfig {
             symbolic_options: workbench_symbolic_options(),
             sim: SimConfig::default(),
             root_locus_speeds_mps: Vec::new(),
+            multibody_root_locus_speeds_mps: Vec::new(),
         }
     }
 }
@@ -563,6 +568,10 @@ pub struct SuiteSummary {
     /// Capsize, weave and wobble of every family member at the steady
     /// turn's speed (`crate::family_modes`); empty without that manoeuvre.
     pub family_modes: Vec<crate::family_modes::ModelModes>,
+    /// Weave, wobble and capsize of the multibody machines (equivalent,
+    /// torus-equivalent, full), from their own step maps.
+    #[serde(default)]
+    pub multibody_root_locus: Vec<crate::multibody_locus::ModelLocus>,
     /// Figures of the whole suite, relative to the output directory.
     pub figures: Vec<String>,
 }
@@ -749,6 +758,10 @@ impl Suite {
         let started = Instant::now();
         let (root_locus, root_locus_failures) =
             root_locus(&model, &self.config.root_locus_speeds_mps);
+        let multibody_root_locus = crate::multibody_locus::multibody_root_locus(
+            &self.vehicle,
+            &self.config.multibody_root_locus_speeds_mps,
+        );
         let root_locus_wall_s = started.elapsed().as_secs_f64();
         let steady_family = self.steady_family();
         let thin = self.config.symbolic_options;
@@ -790,6 +803,7 @@ impl Suite {
             root_locus_failures,
             steady_family,
             family_modes,
+            multibody_root_locus,
             figures: Vec::new(),
         };
         let mut run = SuiteRun {
@@ -1439,7 +1453,18 @@ fn figure_plan(run: &SuiteRun) -> Vec<PlannedFigure> {
     if !run.summary.root_locus.is_empty() {
         plan.push(PlannedFigure {
             stem: "root_locus".to_string(),
-            figure: figs::root_locus_figure(&run.summary.root_locus, SYMBOLIC),
+            figure: if run.summary.multibody_root_locus.is_empty() {
+                figs::root_locus_figure(&run.summary.root_locus, SYMBOLIC)
+            } else {
+                let mut models = vec![(SYMBOLIC.to_string(), run.summary.root_locus.clone())];
+                models.extend(
+                    run.summary
+                        .multibody_root_locus
+                        .iter()
+                        .map(|l| (l.model.clone(), l.points.clone())),
+                );
+                crate::multibody_locus::family_figure(&models)
+            },
             shows: Vec::new(),
         });
     }
@@ -1929,6 +1954,7 @@ pub fn report_markdown(s: &SuiteSummary) -> String {
         );
         let _ = writeln!(o, "![root locus]({FIGURES_DIR}/root_locus.svg)\n");
     }
+    o.push_str(&crate::multibody_locus::markdown(&s.multibody_root_locus));
     if let Some(f) = &s.steady_family {
         o.push_str(&crate::family_report::family_markdown(
             &f.rows,
