@@ -116,6 +116,16 @@ impl Road {
                     "must be positive".into(),
                 ));
             }
+            for (lo, hi, axis) in [(p.x_min, p.x_max, "x"), (p.y_min, p.y_max, "y")] {
+                // Infinite bounds are allowed (a half-plane); NaN or an empty range is not.
+                if !(lo < hi) {
+                    return Err((
+                        format!("road.friction[{i}].{axis}_max"),
+                        hi,
+                        format!("must exceed {axis}_min = {lo}"),
+                    ));
+                }
+            }
         }
         if let Surface::HeightField(g) = &self.surface {
             let rows = g.heights.len();
