@@ -26,6 +26,7 @@ pub mod profile;
 pub mod regress;
 pub mod report;
 pub mod rider;
+pub mod road_file;
 pub mod run;
 pub mod steady_turn;
 pub mod trim_report;

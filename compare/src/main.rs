@@ -357,7 +357,7 @@ fn run_multibody(
     } else {
         multibody::Config::default()
     };
-    let mut plant = MultibodyPlant::new(vehicle, &config, &manoeuvre.initial)?;
+    let mut plant = MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)?;
     let bar = progress_bar(manoeuvre, hide_progress);
     let result = run::run_with_progress(&mut plant, manoeuvre, vehicle.drive.front_split, |_| {
         bar.inc(1)
@@ -371,6 +371,9 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     let manoeuvre = Manoeuvre::from_file(&a.manoeuvre)?;
     if a.equivalent && a.model != ModelKind::Multibody {
         bail!("--equivalent applies to --model multibody only");
+    }
+    if a.model == ModelKind::Symbolic {
+        compare::road_file::refuse_for_symbolic(&manoeuvre).map_err(anyhow::Error::msg)?;
     }
     output::prepare_dir(&a.out)?;
     let result = match a.model {

@@ -120,6 +120,9 @@ pub struct Manoeuvre {
     /// Closed-loop rider.
     #[serde(default)]
     pub rider: RiderSpec,
+    /// The road (multibody models; the symbolic model refuses a non-flat one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub road: Option<crate::road_file::RoadSection>,
 }
 
 fn default_control_rate() -> f64 {
@@ -258,6 +261,13 @@ pub(crate) struct Checker<'a> {
     file: &'a Path,
 }
 
+impl<'a> Checker<'a> {
+    /// A checker naming `file` in its errors.
+    pub(crate) fn new(file: &'a Path) -> Self {
+        Checker { file }
+    }
+}
+
 impl Checker<'_> {
     pub(crate) fn fail(
         &self,
@@ -327,7 +337,10 @@ impl Manoeuvre {
 
     /// Parse and validate TOML text; `file` names the source in errors.
     pub fn from_toml_str(text: &str, file: &Path) -> Result<Self, ManoeuvreError> {
-        let m: Manoeuvre = toml::from_str(text).map_err(|e| parse_error(text, file, &e))?;
+        let mut m: Manoeuvre = toml::from_str(text).map_err(|e| parse_error(text, file, &e))?;
+        if let Some(road) = &mut m.road {
+            road.load(file)?;
+        }
         m.validate(file)?;
         Ok(m)
     }
@@ -412,6 +425,9 @@ impl Manoeuvre {
             if y.sign != 1.0 && y.sign != -1.0 {
                 return Err(k.fail("rider.yaw_rate.sign", y.sign, "must be +1 or -1"));
             }
+        }
+        if let Some(road) = &self.road {
+            road.check(file)?;
         }
         if let Some(r) = &self.rider.roll {
             r.target.check("rider.roll.target", &k)?;

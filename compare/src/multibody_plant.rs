@@ -90,6 +90,20 @@ impl MultibodyPlant {
         Ok(Self { machine, cruise_nm })
     }
 
+    /// [`MultibodyPlant::new`] on the road of the manoeuvre's `[road]`
+    /// section (flat without one), whatever road `config` names.
+    pub fn for_manoeuvre(
+        vehicle: &Vehicle,
+        config: &multibody::Config,
+        manoeuvre: &crate::Manoeuvre,
+    ) -> Result<Self, MultibodyPlantError> {
+        let config = multibody::Config {
+            road: crate::road_file::road_of(manoeuvre),
+            ..config.clone()
+        };
+        Self::new(vehicle, &config, &manoeuvre.initial)
+    }
+
     /// The machine, for its extra signals.
     pub fn machine(&self) -> &multibody::Machine {
         &self.machine

@@ -307,6 +307,7 @@ pub fn run_model(
     let split = vehicle.drive.front_split;
     match model {
         SYMBOLIC => {
+            crate::road_file::refuse_for_symbolic(manoeuvre)?;
             let m = Model::new(vehicle, config.symbolic_options);
             let mut plant = symbolic_plant(&m, &manoeuvre.initial, config.sim);
             Ok(drive(&mut plant, manoeuvre, split, progress))
@@ -318,7 +319,7 @@ pub fn run_model(
                 multibody::Config::equivalent()
             };
             let mut plant =
-                crate::multibody_plant::MultibodyPlant::new(vehicle, &config, &manoeuvre.initial)
+                crate::multibody_plant::MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)
                     .map_err(|e| e.to_string())?;
             Ok(drive(&mut plant, manoeuvre, split, progress))
         }

@@ -1,7 +1,8 @@
 //! The suite end to end: it runs, it is deterministic, failed runs are
 //! reported without stopping the others, the report and every output are
-//! written, and the regression check passes on freshly blessed and on the
-//! committed golden files and fails, naming the metric, on a perturbed one.
+//! written, and the regression check passes on the committed golden files,
+//! fails on exactly the metrics a perturbed model parameter moves, and fails,
+//! naming the metric, on a perturbed golden value.
 
 mod common;
 
@@ -105,13 +106,132 @@ fn the_paper_suite_completes_every_run() {
     assert!(s.root_locus.iter().any(|p| p.speed_mps == 40.0));
 }
 
+/// A straight run at constant speed (the steering never moves) and a
+/// steering-torque pulse, 3 s each, for the perturbation test.
+const STRAIGHT: &str = r#"
+name = "straight_cruise"
+description = "Straight running, no steering input: the steer rate stays zero"
+duration_s = 3.0
+output_rate_hz = 50.0
+[initial]
+speed_mps = 15.0
+[rider.speed]
+target = { kind = "constant", value = 15.0 }
+"#;
+const PULSE: &str = r#"
+name = "steer_pulse"
+description = "A steering-torque pulse: the steering damper does work"
+duration_s = 3.0
+output_rate_hz = 50.0
+[initial]
+speed_mps = 15.0
+[inputs]
+tau_steer = { kind = "pulse", t0_s = 0.5, width_s = 0.3, amplitude = 2.0 }
+[rider.speed]
+target = { kind = "constant", value = 15.0 }
+"#;
+
+/// The two-file suite on the symbolic model, on the vehicle file `vehicle`.
+fn small_suite(dir: &Path, vehicle: &Path) -> SuiteSummary {
+    let files: Vec<PathBuf> = [("straight.toml", STRAIGHT), ("pulse.toml", PULSE)]
+        .iter()
+        .map(|(name, text)| {
+            let path = dir.join(name);
+            std::fs::write(&path, text).unwrap();
+            path
+        })
+        .collect();
+    let mut config = SuiteConfig::single(vehicle, &files[0]);
+    config.manoeuvre_files = files;
+    config.models = vec!["symbolic".into()];
+    Suite::load(config).unwrap().run(&|_, _| {}).summary
+}
+
+/// Reference: physics known before any run — the steering damper K (eq. 5's
+/// −K δ̇) does no work while the steer rate is zero, so doubling it changes
+/// nothing in straight running and nothing at the start of a run, and changes
+/// the motion after a steering pulse. The gate, blessed on the file's vehicle
+/// and checked on a temp copy with K doubled, must fail on the pulse's motion
+/// metrics and on nothing else. Catches a gate that passes anything (the
+/// former test blessed and checked the same run, so it could not fail) and a
+/// gate that fails everything (tolerances below the run's determinism).
 #[test]
-fn regress_passes_against_freshly_blessed_golden() {
-    let dir = blessed("golden-fresh");
-    let r = regress::check(&paper_run().summary, dir.path()).unwrap();
-    assert!(r.passed(), "{}", r.markdown());
-    assert!(r.checks.len() > 100);
-    assert!(r.markdown().contains("**PASS**"));
+fn a_doubled_steering_damper_fails_exactly_the_metrics_it_moves() {
+    let dir = Scratch::new("golden-damper");
+    let root = repo_root();
+    let vehicle = root.join(report::DEFAULT_VEHICLE);
+    let base = small_suite(dir.path(), &vehicle);
+    let golden = dir.path().join("golden");
+    regress::bless(&base, &golden).unwrap();
+    assert!(regress::check(&base, &golden).unwrap().passed());
+
+    let text = std::fs::read_to_string(&vehicle).unwrap();
+    let k = vehicle::Vehicle::from_file(&vehicle)
+        .unwrap()
+        .steering
+        .damper;
+    let mut inside = false;
+    let mut edited = 0;
+    let perturbed: String = text
+        .lines()
+        .map(|line| {
+            let t = line.trim_start();
+            if t.starts_with('[') {
+                inside = t.starts_with("[steering]");
+            }
+            if inside && t.starts_with("damper =") {
+                edited += 1;
+                format!("damper = {}", 2.0 * k)
+            } else {
+                line.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_eq!(edited, 1, "one steering damper in the vehicle file");
+    let copy = dir.path().join("damper_doubled.toml");
+    std::fs::write(&copy, perturbed).unwrap();
+    let changed = small_suite(dir.path(), &copy);
+    let r = regress::check(&changed, &golden).unwrap();
+    assert!(r.unmatched_files.is_empty());
+    let failed: Vec<&str> = r
+        .checks
+        .iter()
+        .filter(|c| c.verdict != Verdict::Pass)
+        .map(|c| c.name.as_str())
+        .collect();
+    let failed_in = |file: &str| -> Vec<&str> {
+        r.checks
+            .iter()
+            .filter(|c| c.file == file && c.verdict != Verdict::Pass)
+            .map(|c| c.name.as_str())
+            .collect()
+    };
+    println!("{} checks, failing: {failed:?}", r.checks.len());
+    assert!(failed_in("straight_cruise").is_empty(), "{failed:?}");
+    for metric in [
+        "final_roll_rad",
+        "final_steer_rad",
+        "final_yaw_rad",
+        "final_y_m",
+    ] {
+        assert!(
+            failed_in("steer_pulse").iter().any(|n| n.ends_with(metric)),
+            "{metric} should fail: {failed:?}"
+        );
+    }
+    for c in r.checks.iter().filter(|c| c.file == "steer_pulse") {
+        let start = c.name.contains("initial") || c.name.ends_with("front_split");
+        if start || c.name.contains("status") {
+            assert_eq!(
+                c.verdict,
+                Verdict::Pass,
+                "{} is set before the pulse",
+                c.name
+            );
+        }
+    }
+    assert!(!r.passed() && r.markdown().contains("REGRESSION"));
 }
 
 #[test]

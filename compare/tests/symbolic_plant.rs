@@ -7,7 +7,7 @@ use common::fixture;
 use compare::manoeuvre::Initial;
 use compare::plant::{initial_state, symbolic_plant};
 use compare::run::{self, STATUS_OK};
-use compare::steady_turn::{self, PAPER};
+use compare::steady_turn;
 use compare::{Manoeuvre, Plant, RunFailure};
 use symbolic::coords::{DELTA, PHI, PSI, THETA_R, X};
 use symbolic::sim::{Failure, SimConfig};
@@ -120,8 +120,15 @@ tau_steer = { kind = "pulse", t0_s = 0.1, width_s = 0.2, amplitude = 2.0 }
     assert!(later.yaw_rate < 0.0, "and turns left: {}", later.yaw_rate);
 }
 
+/// Relative size of a balance residual allowed against the model's own scale [-].
+const BALANCE_REL: f64 = 1e-9;
+
+/// Reference: the trim's 200 m radius, and the balances (29)–(31), which hold
+/// identically for the exact equations: bounded by 1e-9 of the weight m g,
+/// m g h and m g V, so a missing force or power term of 1e-5 N or W fails
+/// (the paper's 0.4 N / 0.3 N m / 0.32 W would excuse it).
 #[test]
-fn steady_turn_run_reaches_the_turn_with_balances_below_the_papers() {
+fn steady_turn_run_reaches_the_turn_with_balances_at_round_off() {
     let m = model();
     let man = Manoeuvre::from_file(fixture("manoeuvres/steady_turn.toml")).unwrap();
     let v = steady_turn::verify(&m, &man, SimConfig::default(), |_| {}).unwrap();
@@ -134,9 +141,21 @@ fn steady_turn_run_reaches_the_turn_with_balances_below_the_papers() {
     assert!((w.yaw_rate_radps.unwrap().mean - 0.075).abs() < 0.005);
     assert!((w.speed_mps.unwrap().mean - 15.0).abs() < 0.05);
     assert!(w.roll_deg.unwrap().mean > 0.0, "a right turn leans right");
-    assert!(w.force_n.unwrap().max < PAPER.force_residual_n);
-    assert!(w.moment_nm.unwrap().max < PAPER.moment_residual_nm);
-    assert!(w.abs_power_w.unwrap().max < PAPER.power_residual_w);
+    // Bounded by the model's own scale, not the paper's 0.4 N / 0.3 N m / 0.32 W.
+    let veh = m.vehicle();
+    let weight = veh.total_mass() * veh.gravity;
+    let (f, mo, p) = (
+        w.force_n.unwrap().max,
+        w.moment_nm.unwrap().max,
+        w.abs_power_w.unwrap().max,
+    );
+    println!("balances max: |ΔF| {f:.2e} N, |ΔM| {mo:.2e} N m, |ΔP| {p:.2e} W");
+    assert!(f < BALANCE_REL * weight, "|ΔF| {f}");
+    assert!(
+        mo < BALANCE_REL * weight * veh.mass_centre_height(),
+        "|ΔM| {mo}"
+    );
+    assert!(p < BALANCE_REL * weight * man.initial.speed_mps, "|ΔP| {p}");
     assert!((v.trim.radius_m - 200.0).abs() < 1e-6);
     let summary = v.summary("v.toml", "m.toml", &man);
     let md = steady_turn::report_markdown(&summary);

@@ -47,9 +47,9 @@ fn rod(m: f64, len: f64, r: f64, u: V3) -> M3 {
 
 fn plus(a: M3, b: M3) -> M3 {
     let mut r = a;
-    for i in 0..3 {
-        for j in 0..3 {
-            r[i][j] += b[i][j];
+    for (row, brow) in r.iter_mut().zip(b) {
+        for (x, y) in row.iter_mut().zip(brow) {
+            *x += y;
         }
     }
     r
@@ -66,10 +66,10 @@ fn dot(a: V3, b: V3) -> f64 {
 /// Components of the Σ2 tensor `t` in axes (e0, e1, e2): Tij = eiᵀ t ej.
 fn in_axes(t: M3, e: [V3; 3]) -> M3 {
     let mut r = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            let tj = [dot(t[0], e[j]), dot(t[1], e[j]), dot(t[2], e[j])];
-            r[i][j] = dot(e[i], tj);
+    for (row, ei) in r.iter_mut().zip(e) {
+        for (x, ej) in row.iter_mut().zip(e) {
+            let tj = [dot(t[0], ej), dot(t[1], ej), dot(t[2], ej)];
+            *x = dot(ei, tj);
         }
     }
     r
@@ -98,13 +98,11 @@ fn inertia(t: M3) -> Inertia {
 }
 
 fn max_diff(a: M3, b: M3) -> f64 {
-    let mut m: f64 = 0.0;
-    for i in 0..3 {
-        for j in 0..3 {
-            m = m.max((a[i][j] - b[i][j]).abs());
-        }
-    }
-    m
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 /// A body: mass [kg], centre relative to A in Σ2 [m], inertia about it in Σ2 [kg m²].
@@ -197,11 +195,11 @@ fn split_recovers_bodies_known_by_hand() {
         // The sliders' tensor is given in Σ4: back to Σ2 as Σ e_i S_ij e_jᵀ.
         let sl = spec.fork.slider_inertia.matrix();
         let mut sl2 = [[0.0; 3]; 3];
-        for (i, ei) in s4.iter().enumerate() {
-            for (j, ej) in s4.iter().enumerate() {
-                for a in 0..3 {
-                    for b in 0..3 {
-                        sl2[a][b] += ei[a] * sl[i][j] * ej[b];
+        for (ei, sl_row) in s4.iter().zip(sl) {
+            for (ej, sij) in s4.iter().zip(sl_row) {
+                for (row, eia) in sl2.iter_mut().zip(ei) {
+                    for (x, ejb) in row.iter_mut().zip(ej) {
+                        *x += eia * sij * ejb;
                     }
                 }
             }
