@@ -29,6 +29,7 @@ pub mod profile;
 pub mod regress;
 pub mod report;
 pub mod rider;
+pub mod road_file;
 pub mod run;
 pub mod steady_family;
 pub mod steady_turn;

@@ -336,6 +336,7 @@ pub fn run_model(
     if let Some(options) =
         symbolic_options_of(model, manoeuvre.symbolic_options(config.symbolic_options))
     {
+        crate::road_file::refuse_for_symbolic(manoeuvre)?;
         let m = Model::new(vehicle, options);
         let mut plant = symbolic_plant(&m, &manoeuvre.initial, config.sim);
         return Ok(drive(&mut plant, manoeuvre, split, progress));
@@ -348,7 +349,7 @@ pub fn run_model(
                 multibody::Config::equivalent()
             };
             let mut plant =
-                crate::multibody_plant::MultibodyPlant::new(vehicle, &config, &manoeuvre.initial)
+                crate::multibody_plant::MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)
                     .map_err(|e| e.to_string())?;
             Ok(drive(&mut plant, manoeuvre, split, progress))
         }
