@@ -27,7 +27,7 @@ impl From<Failure> for RunFailure {
             Failure::Diverged { t_s }
             | Failure::Capsized { t_s, .. }
             | Failure::TireLost { t_s, .. }
-            | Failure::StepFailure { t_s } => *t_s,
+            | Failure::StepFailure { t_s, .. } => *t_s,
         };
         Self {
             status: f.status().to_string(),

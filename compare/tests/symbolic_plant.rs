@@ -10,7 +10,7 @@ use compare::run::{self, STATUS_OK};
 use compare::steady_turn::{self, PAPER};
 use compare::{Manoeuvre, Plant, RunFailure};
 use symbolic::coords::{DELTA, PHI, PSI, THETA_R, X};
-use symbolic::sim::{Failure, SimConfig};
+use symbolic::sim::{Failure, SimConfig, StepLimit};
 use symbolic::{Model, Options};
 use vehicle::Vehicle;
 
@@ -70,7 +70,11 @@ fn failures_convert_with_status_time_and_message() {
         "diverged"
     );
     assert_eq!(
-        RunFailure::from(Failure::StepFailure { t_s: 1.0 }).status,
+        RunFailure::from(Failure::StepFailure {
+            t_s: 1.0,
+            reason: StepLimit::TooManySteps { steps: 10 },
+        })
+        .status,
         "step_failure"
     );
     assert!(f.to_string().starts_with("tire_lost at t = 2 s: "));

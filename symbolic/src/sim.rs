@@ -1,10 +1,23 @@
-//! Time integration of the model with inputs held over each interval.
+//! Time integration of the model with inputs held over each interval
+//! (zero-order hold).
+//!
+//! By default ([`Stepping::Continuous`]) a control update does not restart
+//! the adaptive integrator: the step size is kept, and so is the derivative
+//! at the update instant, corrected exactly for the new inputs. The inputs
+//! enter the equations linearly, M q̈ = f(q, q̇) + Q_u(q̇, u), so the new
+//! derivative is the old one plus M⁻¹ ΔQ_u, with M from the evaluation that
+//! ended the last interval (a 7×7 Cholesky, not a new right-hand side). The
+//! observation at the tick comes from that same evaluation too. Every update
+//! instant is still a step boundary, so the hold stays exact.
+//! [`Stepping::RestartEachInterval`] is the former path (fresh derivative and
+//! fresh observation every interval), kept to measure against.
 
 use serde::{Deserialize, Serialize};
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::dynamics;
-use crate::integrate::{self, Integrator, StepError};
+use crate::forces::{self, Contact};
+use crate::integrate::{self, Carry, Integrator, StepBudget, StepError};
 use crate::{Inputs, Model, State};
 
 /// How a run integrates and when it gives up.
@@ -13,6 +26,50 @@ pub struct SimConfig {
     pub integrator: Integrator,
     /// |φ| beyond which the machine has capsized [rad].
     pub capsize_roll: f64,
+    /// Smallest step and most steps of the adaptive integrator.
+    #[serde(default)]
+    pub budget: StepBudget,
+    /// What a control update does to the integrator.
+    #[serde(default)]
+    pub stepping: Stepping,
+}
+
+/// What the integrator does at an interval boundary (a control update).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stepping {
+    /// Keep the step size and the derivative (corrected for the new inputs);
+    /// take the observation from the interval's last evaluation.
+    #[default]
+    Continuous,
+    /// Evaluate the derivative and the observation afresh at every interval
+    /// (the path before the continuous one; same step-size carry-over).
+    RestartEachInterval,
+}
+
+/// Which limit of the integrator's budget a run hit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "reason", rename_all = "snake_case")]
+pub enum StepLimit {
+    /// The step the controller asked for fell below the minimum [s].
+    StepTooSmall { step_s: f64, min_step_s: f64 },
+    /// The step attempts reached the maximum [-].
+    TooManySteps { steps: u64 },
+}
+
+impl std::fmt::Display for StepLimit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepLimit::StepTooSmall { step_s, min_step_s } => write!(
+                f,
+                "the step size fell to {step_s:.4e} s, below the minimum {min_step_s:.4e} s \
+                 (the equations are too stiff for the explicit integrator)"
+            ),
+            StepLimit::TooManySteps { steps } => {
+                write!(f, "the step budget of {steps} steps was spent")
+            }
+        }
+    }
 }
 
 impl Default for SimConfig {
@@ -20,6 +77,8 @@ impl Default for SimConfig {
         Self {
             integrator: Integrator::default(),
             capsize_roll: 1.2,
+            budget: StepBudget::default(),
+            stepping: Stepping::default(),
         }
     }
 }
@@ -37,9 +96,9 @@ pub enum Failure {
     /// A tire's slip left the range its law is valid for.
     #[error("lost the {wheel} tire at t = {t_s} s (theoretical slip {sigma})")]
     TireLost { t_s: f64, wheel: String, sigma: f64 },
-    /// The adaptive integrator could not meet its tolerance.
-    #[error("step size underflow at t = {t_s} s")]
-    StepFailure { t_s: f64 },
+    /// The adaptive integrator could not meet its tolerance within its budget.
+    #[error("step failure at t = {t_s} s: {reason}")]
+    StepFailure { t_s: f64, reason: StepLimit },
 }
 
 impl Failure {
@@ -120,8 +179,21 @@ pub struct Simulator<'m> {
     state: State,
     t: f64,
     inputs: Inputs,
-    /// Step size carried between intervals by the adaptive integrator [s].
-    h: f64,
+    /// Step size, derivative and work carried between intervals.
+    carry: Carry<{ 2 * N_DOF }>,
+    /// The observation of the current state under `inputs`, when known.
+    observed: Option<Observation>,
+    /// M(q) of the current state, when known [kg, kg m, kg m²].
+    mass: Option<[[f64; N_DOF]; N_DOF]>,
+}
+
+/// What one right-hand-side evaluation leaves behind for the observation.
+#[derive(Debug, Clone, Copy)]
+struct LastEvaluation {
+    x: [f64; 2 * N_DOF],
+    mass: [[f64; N_DOF]; N_DOF],
+    v_a: [f64; 3],
+    contacts: [Contact<f64>; 2],
 }
 
 fn flatten(s: &State) -> [f64; 2 * N_DOF] {
@@ -144,7 +216,9 @@ impl<'m> Simulator<'m> {
             state: initial,
             t: 0.0,
             inputs: Inputs::default(),
-            h: 0.0,
+            carry: Carry::default(),
+            observed: None,
+            mass: None,
         }
     }
     /// The model being integrated.
@@ -163,18 +237,87 @@ impl<'m> Simulator<'m> {
     pub fn inputs(&self) -> &Inputs {
         &self.inputs
     }
+    /// Step attempts and right-hand-side evaluations so far [-].
+    pub fn work(&self) -> (u64, u64) {
+        (self.carry.steps, self.carry.evaluations)
+    }
+    /// The derivative to start the next interval from under `inputs`: the
+    /// carried one, plus M⁻¹ ΔQ_u when the inputs changed (exact, since Q_u
+    /// is linear in u and the tire forces do not depend on u); `None` when
+    /// nothing is carried.
+    fn carried_derivative(&self, inputs: &Inputs) -> Option<[f64; 2 * N_DOF]> {
+        let d = self.carry.derivative?;
+        if *inputs == self.inputs {
+            return Some(d);
+        }
+        let mass = self.mass?;
+        let qd = &self.state.qd;
+        let new = forces::inputs(self.model, qd, inputs);
+        let old = forces::inputs(self.model, qd, &self.inputs);
+        let dq: [f64; N_DOF] = std::array::from_fn(|i| new[i] - old[i]);
+        let dqdd = dynamics::solve_spd(&mass, &dq);
+        Some(std::array::from_fn(|i| {
+            if i < N_DOF {
+                d[i]
+            } else {
+                d[i] + dqdd[i - N_DOF]
+            }
+        }))
+    }
     /// Integrate over `dt` [s] with `inputs` held constant. On failure the
     /// state stays at the start of the interval.
     pub fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), Failure> {
         let model = self.model;
-        let mut f = |x: &[f64; 2 * N_DOF]| dynamics::state_derivative(model, x, inputs);
+        let config = self.config;
+        let continuous = config.stepping == Stepping::Continuous;
+        let mut carry = self.carry;
+        carry.derivative = if continuous {
+            self.carried_derivative(inputs)
+        } else {
+            None
+        };
+        let mut last: Option<LastEvaluation> = None;
+        let mut f = |x: &[f64; 2 * N_DOF]| {
+            let q: [f64; N_DOF] = std::array::from_fn(|i| x[i]);
+            let qd: [f64; N_DOF] = std::array::from_fn(|i| x[N_DOF + i]);
+            let (qdd, contacts, ev) = dynamics::accelerations(model, &q, &qd, inputs);
+            if continuous {
+                last = Some(LastEvaluation {
+                    x: *x,
+                    mass: ev.mass,
+                    v_a: ev.rates.v_a,
+                    contacts,
+                });
+            }
+            std::array::from_fn(|i| if i < N_DOF { qd[i] } else { qdd[i - N_DOF] })
+        };
         let x0 = flatten(&self.state);
-        let mut h = self.h;
-        let x1 = integrate::advance(&self.config.integrator, &mut f, &x0, self.t, dt, &mut h)
-            .map_err(|e| match e {
-                StepError::NonFinite { t } => Failure::Diverged { t_s: t },
-                StepError::StepUnderflow { t } => Failure::StepFailure { t_s: t },
-            })?;
+        let result = integrate::advance(
+            &config.integrator,
+            &config.budget,
+            &mut f,
+            &x0,
+            self.t,
+            dt,
+            &mut carry,
+        );
+        // The work is counted even when the interval fails.
+        self.carry.steps = carry.steps;
+        self.carry.evaluations = carry.evaluations;
+        let x1 = result.map_err(|e| match e {
+            StepError::NonFinite { t } => Failure::Diverged { t_s: t },
+            StepError::StepTooSmall { t, h } => Failure::StepFailure {
+                t_s: t,
+                reason: StepLimit::StepTooSmall {
+                    step_s: h,
+                    min_step_s: config.budget.min_step_s,
+                },
+            },
+            StepError::TooManySteps { t, steps } => Failure::StepFailure {
+                t_s: t,
+                reason: StepLimit::TooManySteps { steps },
+            },
+        })?;
         let t1 = self.t + dt;
         let next = unflatten(&x1);
         if !x1.iter().all(|v| v.is_finite()) {
@@ -187,8 +330,12 @@ impl<'m> Simulator<'m> {
                 roll_rad: roll,
             });
         }
+        // The last evaluation is at the result when the scheme ends on one
+        // (Dormand–Prince does): its kinematics and contacts are the observation's.
+        let at_end = last.filter(|l| l.x.map(f64::to_bits) == x1.map(f64::to_bits));
+        let observed = at_end.map(|l| observation(t1, &next, inputs, l.v_a, &l.contacts));
         if model.options().tires {
-            let obs = observe(model, t1, &next, inputs);
+            let obs = observed.unwrap_or_else(|| observe(model, t1, &next, inputs));
             for (name, w, limit) in [
                 ("rear", &obs.rear, model.vehicle().tires.rear.slip_limit),
                 ("front", &obs.front, model.vehicle().tires.front.slip_limit),
@@ -206,13 +353,16 @@ impl<'m> Simulator<'m> {
         }
         self.state = next;
         self.t = t1;
-        self.h = h;
+        self.carry = carry;
         self.inputs = *inputs;
+        self.observed = observed;
+        self.mass = at_end.map(|l| l.mass);
         Ok(())
     }
     /// Signals of the current state under the last inputs.
     pub fn observe(&self) -> Observation {
-        observe(self.model, self.t, &self.state, &self.inputs)
+        self.observed
+            .unwrap_or_else(|| observe(self.model, self.t, &self.state, &self.inputs))
     }
 }
 
@@ -220,6 +370,17 @@ impl<'m> Simulator<'m> {
 pub fn observe(model: &Model, t: f64, state: &State, inputs: &Inputs) -> Observation {
     let ev = dynamics::evaluate(model, &state.q, &state.qd);
     let (_, c) = dynamics::generalized_forces(model, &state.q, &state.qd, &ev, inputs);
+    observation(t, state, inputs, ev.rates.v_a, &c)
+}
+
+/// The observation from an evaluation's velocity of A `va` [m/s] and contacts.
+fn observation(
+    t: f64,
+    state: &State,
+    inputs: &Inputs,
+    va: [f64; 3],
+    c: &[Contact<f64>; 2],
+) -> Observation {
     let wheel = |k: usize, spin: f64| {
         let f = &c[k].forces;
         WheelSignals {
@@ -236,7 +397,6 @@ pub fn observe(model: &Model, t: f64, state: &State, inputs: &Inputs) -> Observa
         }
     };
     let (q, qd) = (&state.q, &state.qd);
-    let va = ev.rates.v_a;
     Observation {
         t,
         x: q[X],
@@ -253,5 +413,51 @@ pub fn observe(model: &Model, t: f64, state: &State, inputs: &Inputs) -> Observa
         rear: wheel(0, qd[THETA_R]),
         front: wheel(1, qd[THETA_F]),
         drive_power: -inputs.tau_rear * qd[THETA_R] - inputs.tau_front * qd[THETA_F],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Options;
+
+    /// Reference: the full right-hand side evaluated afresh under the new
+    /// inputs. The carried derivative corrected by M⁻¹ ΔQ_u must equal it to
+    /// rounding. Catches a sign error or a wrong column in the input
+    /// correction, and a correction skipped when the inputs change.
+    #[test]
+    fn corrected_derivative_equals_a_fresh_evaluation() {
+        let v = vehicle::Vehicle::from_file(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../fixtures/vehicles/paper_awd.toml"
+        ))
+        .expect("fixture");
+        let m = Model::new(&v, Options::default());
+        let mut s = m.straight_running(12.0);
+        s.q[PHI] = 0.1;
+        s.qd[DELTA] = 0.3;
+        let mut sim = Simulator::new(&m, s, SimConfig::default());
+        let u1 = Inputs {
+            tau_rear: 20.0,
+            tau_front: 5.0,
+            tau_steer: 1.0,
+        };
+        sim.advance(&u1, 1e-3).expect("one millisecond");
+        let u2 = Inputs {
+            tau_rear: -30.0,
+            tau_front: 12.0,
+            tau_steer: -2.5,
+        };
+        for u in [u1, u2] {
+            let carried = sim.carried_derivative(&u).expect("carried");
+            let fresh = dynamics::state_derivative(&m, &flatten(sim.state()), &u);
+            for i in 0..2 * N_DOF {
+                let tol = 1e-12 * (1.0 + fresh[i].abs());
+                assert!(
+                    (carried[i] - fresh[i]).abs() < tol,
+                    "{i}: {carried:?} vs {fresh:?}"
+                );
+            }
+        }
     }
 }

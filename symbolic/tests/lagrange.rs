@@ -133,6 +133,7 @@ fn energy_is_conserved_without_tires_and_damper() {
             max_step_s: 0.01,
         },
         capsize_roll: 1e3,
+        ..SimConfig::default()
     };
     let mut sim = Simulator::new(&m, s, config);
     let mut worst: f64 = 0.0;

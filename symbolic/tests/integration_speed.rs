@@ -1,0 +1,206 @@
+//! Accuracy (not timing) of the continuous zero-order-hold stepping, and the
+//! integrator's budget ending stiff runs by name. Timing lives in
+//! `benches/rhs.rs`.
+
+mod common;
+
+use common::vehicle;
+use symbolic::coords::{DELTA, PHI};
+use symbolic::integrate::{DEFAULT_MIN_STEP_S, Integrator};
+use symbolic::sim::{Failure, SimConfig, Simulator, StepLimit, Stepping, observe};
+use symbolic::trim::{TrimTarget, solve};
+use symbolic::{Inputs, Model, Options, State};
+
+/// Control period of the closed loop below [s] (1 kHz: the worst case).
+const CONTROL_PERIOD_S: f64 = 1e-3;
+/// Closed-loop run length [s].
+const RUN_S: f64 = 3.0;
+/// Yaw-rate loop gain of the test's feedback [N m per rad/s] (the paper's P2).
+const YAW_RATE_GAIN: f64 = 50.0;
+/// Speed loop gain of the test's feedback [N m per m/s] (the paper's P1).
+const SPEED_GAIN: f64 = 2.0;
+/// Initial roll of the stiff-tire runs [rad].
+const START_ROLL_RAD: f64 = 0.05;
+/// Initial steer rate of the stiff-tire runs [rad/s].
+const START_STEER_RATE_RADPS: f64 = 0.5;
+/// The yaw-rate target steps up by this much at t = 0 [rad/s], so the loop works.
+const YAW_RATE_STEP: f64 = 0.02;
+
+/// The state of a run at every tick, with the work it took.
+struct Trace {
+    states: Vec<State>,
+    steps: u64,
+    evaluations: u64,
+}
+
+fn flat(s: &State) -> [f64; 14] {
+    std::array::from_fn(|i| if i < 7 { s.q[i] } else { s.qd[i - 7] })
+}
+
+/// The trimmed 15 m/s, 0.075 rad/s turn driven by a proportional rider whose
+/// inputs change at every 1 kHz tick (as the PI rider's do). When
+/// `check_observation`, every observation the simulator hands out is compared
+/// bit for bit with a fresh evaluation at that state under those inputs.
+fn closed_loop(m: &Model, config: SimConfig, check_observation: bool) -> Trace {
+    let target = TrimTarget {
+        speed: 15.0,
+        yaw_rate: 0.075,
+        front_split: 0.0,
+    };
+    let trim = solve(m, &target).expect("the paper's turn trims");
+    let mut sim = Simulator::new(m, trim.state, config);
+    let ticks = (RUN_S / CONTROL_PERIOD_S).round() as usize;
+    let mut states = vec![*sim.state()];
+    for k in 0..ticks {
+        let obs = sim.observe();
+        if check_observation && k > 0 {
+            let fresh = observe(m, sim.time(), sim.state(), sim.inputs());
+            assert_eq!(obs, fresh, "stale observation at tick {k}");
+        }
+        let yaw_error = target.yaw_rate + YAW_RATE_STEP - obs.yaw_rate;
+        let u = Inputs {
+            tau_rear: trim.inputs.tau_rear + SPEED_GAIN * (target.speed - obs.speed),
+            tau_front: trim.inputs.tau_front,
+            // Counter-steering: more yaw rate wants less steering torque.
+            tau_steer: trim.inputs.tau_steer - YAW_RATE_GAIN * yaw_error,
+        };
+        sim.advance(&u, CONTROL_PERIOD_S)
+            .expect("the loop holds the turn");
+        states.push(*sim.state());
+    }
+    let (steps, evaluations) = sim.work();
+    Trace {
+        states,
+        steps,
+        evaluations,
+    }
+}
+
+/// Largest difference between two traces in units of the integrator's
+/// tolerance, atol + rtol |x| per component [-].
+fn worst(a: &Trace, b: &Trace, rtol: f64, atol: f64) -> f64 {
+    a.states
+        .iter()
+        .zip(&b.states)
+        .flat_map(|(x, y)| {
+            let (x, y) = (flat(x), flat(y));
+            (0..14).map(move |i| (x[i] - y[i]).abs() / (atol + rtol * x[i].abs().max(y[i].abs())))
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Reference: the former path (fresh derivative and observation at every
+/// control update, `Stepping::RestartEachInterval`) and a run of it at a
+/// 10⁴ times tighter tolerance. The continuous path must agree with the
+/// former one to the integrator tolerance, be no less accurate against the
+/// tight run, hand out the very observation a fresh evaluation gives, and
+/// save one evaluation per control update.
+/// Catches: a wrong or missing input correction of the carried derivative
+/// (a sign error moves the state by ~Δu dt² per tick, and the error control,
+/// which never re-evaluates k1, pays for it in rejected steps); an
+/// observation taken from an intermediate stage or under the old inputs; a
+/// carried derivative that is silently recomputed (no saving).
+#[test]
+fn continuous_hold_matches_the_former_path_and_a_tight_reference() {
+    let m = Model::new(&vehicle(), Options::default());
+    let (rtol, atol) = match Integrator::default() {
+        Integrator::DormandPrince { rtol, atol, .. } => (rtol, atol),
+        Integrator::Rk4 { .. } => unreachable!("the default is adaptive"),
+    };
+    let continuous = closed_loop(&m, SimConfig::default(), true);
+    let former_config = SimConfig {
+        stepping: Stepping::RestartEachInterval,
+        ..SimConfig::default()
+    };
+    let former = closed_loop(&m, former_config, false);
+    let tight = closed_loop(
+        &m,
+        SimConfig {
+            integrator: Integrator::DormandPrince {
+                rtol: rtol * 1e-4,
+                atol: atol * 1e-4,
+                max_step_s: 0.01,
+            },
+            ..former_config
+        },
+        false,
+    );
+    let between = worst(&continuous, &former, rtol, atol);
+    assert!(between <= 1.0, "continuous vs former: {between} tolerances");
+    let err_new = worst(&continuous, &tight, rtol, atol);
+    let err_old = worst(&former, &tight, rtol, atol);
+    assert!(
+        err_new <= 1.1 * err_old.max(1.0),
+        "continuous error {err_new} vs former {err_old} tolerances"
+    );
+    eprintln!(
+        "continuous vs former {between:.3e}, vs tight: continuous {err_new:.3e}, former \
+         {err_old:.3e} tolerances; steps {} vs {}, evaluations {} vs {}",
+        continuous.steps, former.steps, continuous.evaluations, former.evaluations
+    );
+    let ticks = continuous.states.len() as u64 - 1;
+    let slack = former.steps / 100;
+    assert!(
+        continuous.steps <= former.steps + slack,
+        "{} vs {} steps",
+        continuous.steps,
+        former.steps
+    );
+    assert!(
+        continuous.evaluations + (ticks - 1) <= former.evaluations + 6 * slack,
+        "{} vs {} evaluations over {ticks} ticks",
+        continuous.evaluations,
+        former.evaluations
+    );
+}
+
+/// Reference: issue 9 (a tire `bx`, `by`, `b_phi`, `c_phi` or `ct` of 1e30
+/// made `simulate` crawl at 0.01× real time). With one such coefficient the
+/// slip stiffness is beyond any explicit step, so the run must end in a
+/// `step_failure` naming the step-size limit, within a small number of step
+/// attempts. Catches a budget that is not checked on accepted steps (the
+/// controller settles at a stability-limited crawl, rarely rejecting).
+#[test]
+fn absurdly_stiff_tires_end_in_step_failure_not_a_crawl() {
+    type Field = fn(&mut vehicle::TireParams) -> &mut f64;
+    let fields: [(&str, Field); 5] = [
+        ("bx", |t| &mut t.bx),
+        ("by", |t| &mut t.by),
+        ("b_phi", |t| &mut t.b_phi),
+        ("c_phi", |t| &mut t.c_phi),
+        ("ct", |t| &mut t.ct),
+    ];
+    for (name, field) in fields {
+        let mut v = vehicle();
+        *field(&mut v.tires.rear) = 1e30;
+        *field(&mut v.tires.front) = 1e30;
+        let m = Model::new(&v, Options::default());
+        // Leaning and steering, so that every slip (and stiffness) is excited.
+        let mut start = m.straight_running(15.0);
+        start.q[PHI] = START_ROLL_RAD;
+        start.qd[DELTA] = START_STEER_RATE_RADPS;
+        let mut sim = Simulator::new(&m, start, SimConfig::default());
+        let mut outcome = Ok(());
+        for _ in 0..3000 {
+            outcome = sim.advance(&Inputs::default(), 0.01);
+            if outcome.is_err() {
+                break;
+            }
+        }
+        let (steps, _) = sim.work();
+        eprintln!("{name} = 1e30: {outcome:?} after {steps} step attempts");
+        match outcome {
+            Err(Failure::StepFailure {
+                reason: StepLimit::StepTooSmall { step_s, min_step_s },
+                ..
+            }) => {
+                assert!(step_s < min_step_s && min_step_s == DEFAULT_MIN_STEP_S);
+                assert!(
+                    (1..100_000).contains(&steps),
+                    "{name}: {steps} step attempts first"
+                );
+            }
+            other => panic!("{name} = 1e30: expected a step failure, got {other:?}"),
+        }
+    }
+}
