@@ -44,6 +44,7 @@ pub mod layout;
 pub mod linalg;
 pub mod machine;
 pub mod observe;
+pub mod probe;
 pub mod road;
 pub mod slip;
 pub mod suspension;

@@ -345,7 +345,7 @@ impl Machine {
             .expect("machine multibody")
     }
 
-    fn multibody_mut(&mut self) -> &mut rapier3d_f64::prelude::Multibody {
+    pub(crate) fn multibody_mut(&mut self) -> &mut rapier3d_f64::prelude::Multibody {
         self.engine
             .sets
             .multibody_joints
@@ -497,7 +497,7 @@ impl Machine {
         }
     }
 
-    fn apply_forces(&mut self, inputs: &Inputs, wheels: &[WheelEval; 2]) {
+    pub(crate) fn apply_forces(&mut self, inputs: &Inputs, wheels: &[WheelEval; 2]) {
         let main = self.body(self.rig.main_frame);
         let head = self.body(self.rig.steering_head);
         let sliders = self.body(self.rig.sliders);
