@@ -102,4 +102,12 @@ impl Machine {
         let i = self.rig.front_spin.index;
         self.multibody_mut().generalized_velocity_mut()[i] += d_rate;
     }
+
+    /// Test rig: add `d_rate` [rad/s] to the whole machine's yaw rate about
+    /// the paper's z (down), about the main frame's mass centre.
+    pub fn kick_yaw_rate(&mut self, d_rate: f64) {
+        // The free root's sixth generalized velocity is its angular velocity
+        // about the engine's z (the paper's −z).
+        self.multibody_mut().generalized_velocity_mut()[5] -= d_rate;
+    }
 }

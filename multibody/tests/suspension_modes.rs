@@ -272,13 +272,24 @@ fn matched(config: &Config) -> Vec<((f64, f64), (f64, f64))> {
         .collect()
 }
 
+/// Reference: the planar linear model of the module doc (M, C, K built
+/// here from the split's masses and inertias, the layout's positions and the
+/// file's spring, damper and radial tire rates), its four oscillatory modes
+/// (bounce, pitch, front and rear wheel hop) against the roots of an
+/// autoregressive fit to the machine's free response after a suspension
+/// kick at 15 m/s, drag off; frequency and damping ratio within 2 %.
+/// Catches: suspension damping doubled (every ζ of the sprung modes ×≈2),
+/// a wrong spring rate or lever (frequency), the radial tire damping
+/// dropped or doubled (wheel-hop ζ), the fork rate not along the axis.
 #[test]
 fn suspension_modes_match_the_planar_linear_model() {
     let cfg = Config {
         aero: false,
         ..Config::default()
     };
-    for ((wn, z), (wm, zm)) in matched(&cfg) {
+    let modes = matched(&cfg);
+    assert_eq!(modes.len(), 4, "bounce, pitch and two wheel hops");
+    for ((wn, z), (wm, zm)) in modes {
         println!(
             "model {:.4} Hz ζ {:.4}; machine {:.4} Hz ζ {:.4}; errors {:.2e} {:.2e}",
             wn / std::f64::consts::TAU,
@@ -288,5 +299,7 @@ fn suspension_modes_match_the_planar_linear_model() {
             wm / wn - 1.0,
             zm / z - 1.0
         );
+        assert!((wm / wn - 1.0).abs() < TOL, "frequency off: {wm} vs {wn} rad/s");
+        assert!((zm / z - 1.0).abs() < TOL, "damping ratio off: {zm} vs {z}");
     }
 }
