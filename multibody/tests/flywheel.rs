@@ -32,7 +32,8 @@ fn roll_after(v: &vehicle::Vehicle, compensation: [f64; 3]) -> f64 {
     m.set_straight_running(SPEED);
     m.kick_yaw_rate(YAW_RATE);
     m.set_external_torque(compensation);
-    m.advance(&Inputs::default(), DURATION).expect("free flight");
+    m.advance(&Inputs::default(), DURATION)
+        .expect("free flight");
     m.observe().roll
 }
 

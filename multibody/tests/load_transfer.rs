@@ -61,8 +61,7 @@ fn transfer(config: &Config, drive: f64) -> (f64, f64, f64) {
     } else {
         0.0
     };
-    let predicted =
-        (mass * a * h + drag * v.aero.cp_height + a * spin_term(&v)) / v.wheelbase();
+    let predicted = (mass * a * h + drag * v.aero.cp_height + a * spin_term(&v)) / v.wheelbase();
     let stat = v.static_loads();
     let measured = o.rear.fz_radial - stat.rear;
     // The front loses what the rear gains (no vertical acceleration).

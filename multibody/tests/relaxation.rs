@@ -107,7 +107,10 @@ fn lateral_force_lags_a_sideslip_step_by_sigma_over_v() {
         let rec = record(&mut m, w, true, sigma);
         let (rise, ident) = judge(&rec, sigma);
         println!("{w:?} lateral σ {sigma} m: rise error {rise:.2e}, σ identification {ident:.2e}");
-        assert!(rec[0][4].abs() < 1e-9 * rec[0][5].abs().max(1.0), "force before the lag");
+        assert!(
+            rec[0][4].abs() < 1e-9 * rec[0][5].abs().max(1.0),
+            "force before the lag"
+        );
         assert!(rise < TOL_RISE, "{w:?}: lateral rise off by {rise:.3e}");
         assert!(ident < TOL_SIGMA, "{w:?}: lateral σ off by {ident:.3e}");
     }

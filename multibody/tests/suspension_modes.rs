@@ -211,10 +211,14 @@ fn free_response(config: &Config) -> Vec<Vec<f64>> {
     let mut ch = vec![Vec::with_capacity(n); 4];
     for _ in 0..n {
         let o = m.observe();
-        for (c, x) in ch.iter_mut().zip([o.height, o.pitch, o.fork_travel, o.swingarm_travel]) {
+        for (c, x) in ch
+            .iter_mut()
+            .zip([o.height, o.pitch, o.fork_travel, o.swingarm_travel])
+        {
             c.push(x);
         }
-        m.advance(&Inputs::default(), SAMPLE).expect("free response");
+        m.advance(&Inputs::default(), SAMPLE)
+            .expect("free response");
     }
     for c in &mut ch {
         let mean = c.iter().sum::<f64>() / c.len() as f64;
@@ -299,7 +303,10 @@ fn suspension_modes_match_the_planar_linear_model() {
             wm / wn - 1.0,
             zm / z - 1.0
         );
-        assert!((wm / wn - 1.0).abs() < TOL, "frequency off: {wm} vs {wn} rad/s");
+        assert!(
+            (wm / wn - 1.0).abs() < TOL,
+            "frequency off: {wm} vs {wn} rad/s"
+        );
         assert!((zm / z - 1.0).abs() < TOL, "damping ratio off: {zm} vs {z}");
     }
 }

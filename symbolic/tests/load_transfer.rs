@@ -35,7 +35,11 @@ fn quasi_static_transfer_is_m_a_h_over_w_plus_the_drag_moment() {
     let v = m.vehicle();
     let stat = m.static_loads();
     // Rear wheel slipping (λ) so that the tires push: a real acceleration.
-    for (speed, drive, slip) in [(10.0, 150.0, 0.03), (20.0, 300.0, 0.05), (15.0, -100.0, -0.04)] {
+    for (speed, drive, slip) in [
+        (10.0, 150.0, 0.03),
+        (20.0, 300.0, 0.05),
+        (15.0, -100.0, -0.04),
+    ] {
         let mut s = m.straight_running(speed);
         s.qd[symbolic::coords::THETA_R] *= 1.0 + slip;
         let u = Inputs {
@@ -48,10 +52,12 @@ fn quasi_static_transfer_is_m_a_h_over_w_plus_the_drag_moment() {
         let a = state_derivative(&m, &x, &u)[N_DOF + X];
         let o = observe(&m, 0.0, &s, &u);
         let drag = 0.5 * v.aero.air_density * v.aero.drag_area * speed * speed;
-        let want = (v.total_mass() * a * v.mass_centre_height() + drag * v.aero.cp_height)
-            / v.wheelbase();
+        let want =
+            (v.total_mass() * a * v.mass_centre_height() + drag * v.aero.cp_height) / v.wheelbase();
         let (dr, df) = (o.rear.fz - stat.rear, stat.front - o.front.fz);
-        println!("V {speed}, τ {drive}: a {a:.4}, ΔZr {dr:.4} N, −ΔZf {df:.4} N, predicted {want:.4} N");
+        println!(
+            "V {speed}, τ {drive}: a {a:.4}, ΔZr {dr:.4} N, −ΔZf {df:.4} N, predicted {want:.4} N"
+        );
         assert!((dr - want).abs() < TOL * want.abs(), "rear {dr} vs {want}");
         assert!((df - want).abs() < TOL * want.abs(), "front {df} vs {want}");
     }
