@@ -45,6 +45,7 @@ pub mod linalg;
 pub mod machine;
 pub mod modes;
 pub mod observe;
+pub mod probe;
 pub mod road;
 pub mod slip;
 pub mod suspension;
