@@ -13,6 +13,7 @@
 #![warn(missing_docs)]
 
 pub mod awd;
+pub mod budget;
 pub mod comparison;
 pub mod controls;
 pub mod figures;
@@ -27,6 +28,9 @@ pub mod regress;
 pub mod report;
 pub mod rider;
 pub mod run;
+pub mod sha256;
+pub mod signals;
+pub mod staging;
 pub mod steady_turn;
 pub mod trim_report;
 

@@ -1,7 +1,8 @@
 //! `awd`: the workbench's command line. Subcommands `trim`, `linearize`,
 //! `simulate` and `reproduce`; their JSON output is the contract other
 //! tools rely on. Paths are relative to the current directory (run from the
-//! repository root). Errors go to stderr with a non-zero exit code.
+//! repository root). Errors go to stderr; the exit codes are documented in
+//! [`EXIT_CODES_HELP`] (0 ok, 1 bad input, 2 usage, 3 a run failed).
 
 use std::io::IsTerminal as _;
 use std::path::{Path, PathBuf};
@@ -21,6 +22,7 @@ use compare::multibody_plant::MultibodyPlant;
 use compare::output::{self, SUMMARY_FILE};
 use compare::plant::symbolic_plant;
 use compare::run::{self, RunSummary};
+use compare::staging::{self, Staging};
 use compare::steady_turn::{self, REPORT_FILE, RUN_DIR};
 use compare::trim_report::TrimReport;
 use compare::{Manoeuvre, RunResult};
@@ -34,11 +36,56 @@ const DEFAULT_OUT: &str = "out";
 /// Subdirectory of `reproduce`'s output holding the steady-turn verification.
 const VERIFICATION_DIR: &str = "verification";
 
+/// Exit code: every run ended with status `ok`.
+const EXIT_OK: u8 = 0;
+/// Exit code: bad input (a file, a value, an output directory) or an I/O error.
+const EXIT_BAD_INPUT: u8 = 1;
+/// Exit code: a run ended in a failure status (capsized, diverged,
+/// step_failure, tire_lost, chatter, …) or a trim or linearization failed;
+/// the outputs are still written.
+const EXIT_RUN_FAILED: u8 = 3;
+
+/// Exit code after SIGINT or SIGTERM (the shell's 128 + SIGINT).
+const EXIT_INTERRUPTED: i32 = 130;
+
+/// The exit codes, as printed by `awd --help` (2 is clap's usage error).
+const EXIT_CODES_HELP: &str = "Exit codes:
+  0  every run ended with status ok
+  1  bad input: a vehicle or manoeuvre file, a value, an output directory
+  2  usage: unknown subcommand or flag, a value that does not parse
+  3  a run ended in a failure status (capsized, diverged, step_failure,
+     tire_lost, chatter, ...), a trim or a linearization failed, or the
+     regression check failed; the outputs are still written
+  130 interrupted (SIGINT/SIGTERM); the partial output is removed
+
+Outputs: every command writes into a fresh staging directory beside --out,
+locked against a second run, and renames it into place at the end with
+manifest.json (every file, its size and SHA-256) written last.";
+
+/// How a command that ran to its end went.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Outcome {
+    /// Every run ok.
+    Ok,
+    /// A run ended in a failure status (outputs written).
+    RunFailed,
+}
+
+/// The outcome of a set of run statuses: `RunFailed` if any is not `ok`.
+fn outcome_of<'a>(statuses: impl IntoIterator<Item = &'a str>) -> Outcome {
+    if statuses.into_iter().all(|s| s == run::STATUS_OK) {
+        Outcome::Ok
+    } else {
+        Outcome::RunFailed
+    }
+}
+
 #[derive(Debug, Parser)]
 #[command(
     name = "awd",
     version,
-    about = "AWD motorcycle workbench: trim, modes, runs, the paper's verification"
+    about = "AWD motorcycle workbench: trim, modes, runs, the paper's verification",
+    after_help = EXIT_CODES_HELP
 )]
 struct Cli {
     #[command(subcommand)]
@@ -67,13 +114,13 @@ struct TrimArgs {
     #[arg(long, default_value = DEFAULT_VEHICLE)]
     vehicle: PathBuf,
     /// Horizontal speed [m/s].
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     speed: f64,
     /// Yaw rate, positive turning right [rad/s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     yaw_rate: f64,
     /// Front share ξ of the drive torque [-]; default the vehicle's.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     split: Option<f64>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
@@ -85,8 +132,15 @@ struct LinearizeArgs {
     /// Vehicle file (TOML).
     #[arg(long, default_value = DEFAULT_VEHICLE)]
     vehicle: PathBuf,
-    /// Speeds of straight running, comma separated [m/s].
-    #[arg(long, value_delimiter = ',', required = true, num_args = 1..)]
+    /// Speeds of straight running, comma separated [m/s]; a speed that
+    /// fails is reported and the others still run (exit code 3).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        required = true,
+        num_args = 1..,
+        allow_negative_numbers = true
+    )]
     speeds: Vec<f64>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
@@ -189,6 +243,11 @@ struct SimulateSummary {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // SIGINT/SIGTERM: remove this run's staging directories, then exit as
+    // a shell expects of a signalled process (128 + signal number).
+    if let Err(e) = compare::signals::install(staging::cleanup_active, EXIT_INTERRUPTED) {
+        eprintln!("warning: no signal handler, an interrupted run leaves its staging directory: {e}");
+    }
     let result = match cli.command {
         Command::Trim(a) => cmd_trim(&a),
         Command::Linearize(a) => cmd_linearize(&a),
@@ -198,13 +257,24 @@ fn main() -> ExitCode {
         Command::Regress(a) => cmd_regress(&a),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(Outcome::Ok) => ExitCode::from(EXIT_OK),
+        Ok(Outcome::RunFailed) => ExitCode::from(EXIT_RUN_FAILED),
         Err(e) => {
             eprintln!("error: {}", describe(&e));
-            ExitCode::FAILURE
+            if e.downcast_ref::<RunFailedError>().is_some() {
+                ExitCode::from(EXIT_RUN_FAILED)
+            } else {
+                ExitCode::from(EXIT_BAD_INPUT)
+            }
         }
     }
 }
+
+/// A computation (trim, linearization) that ran on valid input and failed:
+/// exit code 3 rather than 1.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+struct RunFailedError(String);
 
 /// The error and its causes on one line, skipping a cause whose text an
 /// outer message already quotes.
@@ -246,7 +316,7 @@ fn print_json<T: Serialize>(value: &T, compact: bool) -> Result<()> {
     Ok(())
 }
 
-fn cmd_trim(a: &TrimArgs) -> Result<()> {
+fn cmd_trim(a: &TrimArgs) -> Result<Outcome> {
     check_arg(
         "--speed",
         a.speed,
@@ -274,18 +344,23 @@ fn cmd_trim(a: &TrimArgs) -> Result<()> {
         front_split: a.split.unwrap_or(vehicle.drive.front_split),
     };
     let model = Model::new(&vehicle, Options::default());
-    let t = trim::solve(&model, &target)
-        .with_context(|| format!("trim at {} m/s, {} rad/s", a.speed, a.yaw_rate))?;
+    let t = trim::solve(&model, &target).map_err(|e| {
+        let msg = format!("trim at {} m/s, {} rad/s: {e}", a.speed, a.yaw_rate);
+        match e {
+            trim::TrimError::Invalid { .. } => anyhow::anyhow!(msg),
+            _ => RunFailedError(msg).into(),
+        }
+    })?;
     let report = TrimReport::from(&t);
     if a.json {
-        print_json(&report, true)
+        print_json(&report, true)?;
     } else {
         print!("{}", report.table());
-        Ok(())
     }
+    Ok(Outcome::Ok)
 }
 
-fn cmd_linearize(a: &LinearizeArgs) -> Result<()> {
+fn cmd_linearize(a: &LinearizeArgs) -> Result<Outcome> {
     for &v in &a.speeds {
         check_arg(
             "--speeds",
@@ -297,22 +372,29 @@ fn cmd_linearize(a: &LinearizeArgs) -> Result<()> {
     let vehicle = load_vehicle(&a.vehicle)?;
     let model = Model::new(&vehicle, Options::default());
     let mut speeds = Vec::with_capacity(a.speeds.len());
+    let mut outcome = Outcome::Ok;
     for &v in &a.speeds {
-        let l = linearize::straight(&model, v)
-            .with_context(|| format!("straight-running trim at {v} m/s"))?;
         // The requested speed, exactly (the trim reproduces it to round-off).
-        speeds.push(SpeedModes {
-            speed_mps: v,
-            ..SpeedModes::from(&l)
-        });
+        match linearize::straight(&model, v) {
+            Ok(l) => speeds.push(SpeedModes {
+                speed_mps: v,
+                ..SpeedModes::from(&l)
+            }),
+            Err(e) => {
+                let error = format!("straight running at {v} m/s: {e}");
+                eprintln!("error: {error}");
+                outcome = Outcome::RunFailed;
+                speeds.push(SpeedModes::failed(v, error));
+            }
+        }
     }
     let report = ModalReport { speeds };
     if a.json {
-        print_json(&report, true)
+        print_json(&report, true)?;
     } else {
         print!("{}", report.table());
-        Ok(())
     }
+    Ok(outcome)
 }
 
 /// A progress bar over a run's samples on stderr; hidden when asked or
@@ -366,13 +448,15 @@ fn run_multibody(
     Ok(result)
 }
 
-fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
+fn cmd_simulate(a: &SimulateArgs) -> Result<Outcome> {
     let vehicle = load_vehicle(&a.vehicle)?;
     let manoeuvre = Manoeuvre::from_file(&a.manoeuvre)?;
     if a.equivalent && a.model != ModelKind::Multibody {
         bail!("--equivalent applies to --model multibody only");
     }
-    output::prepare_dir(&a.out)?;
+    let multibody_dt = (a.model == ModelKind::Multibody).then_some(multibody::Config::default().dt_s);
+    compare::budget::check(&manoeuvre, multibody_dt)?;
+    let stage = Staging::begin(&a.out)?;
     let result = match a.model {
         ModelKind::Symbolic => run_symbolic(
             &Model::new(&vehicle, Options::default()),
@@ -381,27 +465,30 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
         ),
         ModelKind::Multibody => run_multibody(&vehicle, &manoeuvre, a.equivalent, a.json)?,
     };
-    let csv = output::write_run_timeseries(&a.out, &result, None)?;
+    output::write_run_timeseries(stage.path(), &result, None)?;
     let summary = SimulateSummary {
         model: a.model.name(),
         vehicle_file: a.vehicle.display().to_string(),
         manoeuvre_file: a.manoeuvre.display().to_string(),
         manoeuvre: manoeuvre.name.clone(),
-        timeseries_file: csv.display().to_string(),
+        timeseries_file: a.out.join(output::TIMESERIES_FILE).display().to_string(),
         run: result.summary(),
     };
-    output::write_json(&a.out.join(SUMMARY_FILE), &summary)?;
-    print_json(&summary, a.json)
+    output::write_json(&stage.path().join(SUMMARY_FILE), &summary)?;
+    stage.commit()?;
+    print_json(&summary, a.json)?;
+    Ok(outcome_of([summary.run.status.as_str()]))
 }
 
 /// Run a suite with one progress bar per job (hidden off a terminal),
 /// write its outputs if asked, and print its summary table.
 fn run_suite(cfg: report::SuiteConfig, out: Option<&Path>, mcap: bool) -> Result<report::SuiteRun> {
     let suite = report::Suite::load(cfg)?;
-    if let Some(o) = out {
-        output::prepare_dir(o)?;
-    }
     let jobs = suite.jobs();
+    for j in &jobs {
+        let dt = (j.model == "multibody").then_some(multibody::Config::default().dt_s);
+        compare::budget::check(&j.manoeuvre, dt)?;
+    }
     let mp = MultiProgress::new();
     if !std::io::stderr().is_terminal() {
         mp.set_draw_target(ProgressDrawTarget::hidden());
@@ -428,45 +515,55 @@ fn run_suite(cfg: report::SuiteConfig, out: Option<&Path>, mcap: bool) -> Result
     Ok(run)
 }
 
-fn cmd_compare(a: &CompareArgs) -> Result<()> {
-    run_suite(
-        report::SuiteConfig::single(&a.vehicle, &a.manoeuvre),
-        Some(&a.out),
-        a.mcap,
-    )?;
-    println!("wrote {}", a.out.display());
-    Ok(())
+/// Whether every case of a suite ended `ok`.
+fn suite_outcome(run: &report::SuiteRun) -> Outcome {
+    outcome_of(
+        run.summary
+            .manoeuvres
+            .iter()
+            .flat_map(|m| m.cases.iter().map(|c| c.status.as_str())),
+    )
 }
 
-fn cmd_regress(a: &RegressArgs) -> Result<()> {
+fn cmd_compare(a: &CompareArgs) -> Result<Outcome> {
+    let cfg = report::SuiteConfig::single(&a.vehicle, &a.manoeuvre);
+    let stage = Staging::begin(&a.out)?;
+    let run = run_suite(cfg, Some(stage.path()), a.mcap)?;
+    stage.commit()?;
+    println!("wrote {}", a.out.display());
+    Ok(suite_outcome(&run))
+}
+
+fn cmd_regress(a: &RegressArgs) -> Result<Outcome> {
     let run = run_suite(report::SuiteConfig::paper(Path::new(".")), None, false)?;
     let dir = Path::new(regress::GOLDEN_DIR);
     if a.bless {
         for p in regress::bless(&run.summary, dir)? {
             println!("wrote {}", p.display());
         }
-        return Ok(());
+        return Ok(Outcome::Ok);
     }
     let r = regress::check(&run.summary, dir)?;
     print!("{}", r.markdown());
     if !r.passed() {
-        bail!("regression against {}", dir.display());
+        return Err(RunFailedError(format!("regression against {}", dir.display())).into());
     }
-    Ok(())
+    Ok(Outcome::Ok)
 }
 
 /// The main job: every manoeuvre of the paper suite on every model, the
 /// figures, report.md and summary.json in DIR; the Sec. VII steady-turn
 /// verification (trim + closed-loop balances against the paper) in
 /// DIR/verification.
-fn cmd_reproduce(a: &ReproduceArgs) -> Result<()> {
+fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
     let vehicle = load_vehicle(&a.vehicle)?;
     let manoeuvre_file = Path::new(steady_turn::MANOEUVRE_FILE);
     let manoeuvre = Manoeuvre::from_file(manoeuvre_file)?;
     let mut cfg = report::SuiteConfig::paper(Path::new("."));
     cfg.vehicle_file = a.vehicle.clone();
-    let suite = run_suite(cfg, Some(&a.out), a.mcap)?;
-    let verification = a.out.join(VERIFICATION_DIR);
+    let stage = Staging::begin(&a.out)?;
+    let suite = run_suite(cfg, Some(stage.path()), a.mcap)?;
+    let verification = stage.path().join(VERIFICATION_DIR);
     let run_dir = verification.join(RUN_DIR);
     output::prepare_dir(&verification)?;
     output::prepare_dir(&run_dir)?;
@@ -486,10 +583,13 @@ fn cmd_reproduce(a: &ReproduceArgs) -> Result<()> {
         &verification.join(REPORT_FILE),
         steady_turn::report_markdown(&summary).as_bytes(),
     )?;
+    stage.commit()?;
     print!("{}", steady_turn::summary_table(&summary));
     println!("wrote {}", a.out.display());
+    let mut outcome = suite_outcome(&suite);
     if let Some(f) = &v.run.failure {
-        bail!("the steady-turn run did not complete: {f}");
+        eprintln!("error: the steady-turn run did not complete: {f}");
+        outcome = Outcome::RunFailed;
     }
     let failed: Vec<String> = suite
         .summary
@@ -513,5 +613,5 @@ fn cmd_reproduce(a: &ReproduceArgs) -> Result<()> {
             failed.join(", ")
         );
     }
-    Ok(())
+    Ok(outcome)
 }

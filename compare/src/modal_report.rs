@@ -38,8 +38,23 @@ impl From<&Eigen> for EigenReport {
 pub struct SpeedModes {
     /// Speed of straight running [m/s].
     pub speed_mps: f64,
-    /// Eigenvalues, sorted by real part descending.
+    /// Eigenvalues, sorted by real part descending (empty when `error`).
     pub eigenvalues: Vec<EigenReport>,
+    /// Why this speed has no eigenvalues (the trim or the eigen
+    /// decomposition failed); absent when it has.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+impl SpeedModes {
+    /// The entry of a speed whose linearization failed with `error`.
+    pub fn failed(speed_mps: f64, error: String) -> Self {
+        Self {
+            speed_mps,
+            eigenvalues: Vec::new(),
+            error: Some(error),
+        }
+    }
 }
 
 impl From<&Linearization> for SpeedModes {
@@ -47,6 +62,7 @@ impl From<&Linearization> for SpeedModes {
         Self {
             speed_mps: l.speed,
             eigenvalues: l.eigen.iter().map(EigenReport::from).collect(),
+            error: None,
         }
     }
 }
@@ -80,6 +96,9 @@ impl ModalReport {
             "speed m/s", "re 1/s", "im rad/s", "damping", "freq Hz"
         );
         for sp in &self.speeds {
+            if let Some(err) = &sp.error {
+                let _ = writeln!(s, "{:>10.3}  failed: {err}", sp.speed_mps);
+            }
             for e in &sp.eigenvalues {
                 let _ = writeln!(
                     s,

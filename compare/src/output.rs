@@ -53,6 +53,30 @@ pub enum OutputError {
         /// The path given.
         path: PathBuf,
     },
+    /// The output path exists and is not a directory.
+    #[error("{path}: the output path exists and is not a directory")]
+    NotADirectory {
+        /// The path given.
+        path: PathBuf,
+    },
+    /// Another run holds the output directory's lock.
+    #[error(
+        "{path}: another awd run is writing into this output directory (lock {lock} held); wait for it to finish or choose another --out"
+    )]
+    Busy {
+        /// The output directory.
+        path: PathBuf,
+        /// Its lock file.
+        lock: PathBuf,
+    },
+    /// The output directory holds files but no awd manifest: never replaced.
+    #[error(
+        "{path}: the output directory holds files not written by awd (no manifest.json); choose an empty or new directory"
+    )]
+    Foreign {
+        /// The output directory.
+        path: PathBuf,
+    },
 }
 
 /// A CSV column: its header and how to read it from a sample.

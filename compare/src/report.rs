@@ -1883,8 +1883,10 @@ pub fn reproduce(
     progress: &(dyn Fn(usize, f64) + Sync),
 ) -> Result<(SuiteRun, Written), ReportError> {
     let suite = Suite::load(config)?;
-    output::prepare_dir(out)?;
+    // Written into a locked staging directory, swapped into place at the end.
+    let stage = crate::staging::Staging::begin(out)?;
     let mut run = suite.run(progress);
-    let written = write_outputs(&mut run, out)?;
+    let written = write_outputs(&mut run, stage.path())?;
+    stage.commit()?;
     Ok((run, written))
 }

@@ -275,3 +275,28 @@ impl Split {
         vec![self.steering_head, self.sliders, self.front_wheel]
     }
 }
+
+/// Refuse a split whose body tensors have no principal frame within the
+/// solver budgets (a frame mass or `geometry.e` of 1e30 used to hang here).
+pub(crate) fn check_principal_frames(split: &Split) -> Result<(), crate::error::BuildError> {
+    let named = [
+        ("main frame", Some(&split.main_frame)),
+        ("rider", split.rider.as_ref()),
+        ("swingarm", Some(&split.swingarm)),
+        ("rear wheel", Some(&split.rear_wheel)),
+        ("flywheel", split.flywheel.as_ref()),
+        ("steering head", Some(&split.steering_head)),
+        ("fork sliders", Some(&split.sliders)),
+        ("front wheel", Some(&split.front_wheel)),
+    ];
+    for (body, part) in named {
+        let Some(p) = part else { continue };
+        crate::engine::principal_frame(p.mass, crate::axes::tensor_to_engine(p.inertia)).map_err(|e| {
+            crate::error::BuildError::Split {
+                body: body.to_string(),
+                detail: format!("principal frame: {e}"),
+            }
+        })?;
+    }
+    Ok(())
+}

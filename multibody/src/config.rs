@@ -99,6 +99,15 @@ pub struct Config {
     pub capsize_roll_rad: f64,
     /// Time a wheel may stay off the road before a run stops [s].
     pub airborne_limit_s: f64,
+    /// Sub-step a step whose tires are too stiff for it (the stable-step
+    /// rule of `multibody::chatter`); off only to show the chatter it prevents.
+    #[serde(default = "stiffness_substeps_default")]
+    pub stiffness_substeps: bool,
+}
+
+/// Serde default of [`Config::stiffness_substeps`]: on.
+fn stiffness_substeps_default() -> bool {
+    true
 }
 
 impl Default for Config {
@@ -119,6 +128,7 @@ impl Default for Config {
             drag_at_ground: false,
             capsize_roll_rad: DEFAULT_CAPSIZE_ROLL_RAD,
             airborne_limit_s: DEFAULT_AIRBORNE_LIMIT_S,
+            stiffness_substeps: true,
         }
     }
 }

@@ -12,22 +12,96 @@ use rapier3d_f64::prelude::{
     PhysicsPipeline, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SoftBodySet,
 };
 
-/// Mass properties of a body with its mass centre at its origin: the
-/// principal moments and frame from nalgebra's symmetric eigensolver (glam's
-/// closed form loses ~1e-3 kg m² on near-degenerate tensors).
-pub fn mass_properties(mass: f64, inertia: Matrix) -> MassProperties {
+/// Sweep budget of the symmetric eigensolver behind [`principal_frame`]
+/// (a 3×3 tensor converges in well under ten; nalgebra's default is unbounded).
+pub const EIGEN_MAX_ITERATIONS: usize = 200;
+/// Iteration budget of the rotation extraction behind [`principal_frame`].
+pub const ROTATION_MAX_ITERATIONS: usize = 200;
+/// Largest ‖VᵀV − I‖ accepted of the principal axes V [-]: round-off of an
+/// orthonormal 3×3 basis, far above what a converged solve leaves.
+pub const ORTHONORMALITY_TOLERANCE: f64 = 1e-9;
+
+/// Why a body's principal frame could not be found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FrameError {
+    /// The mass or a tensor entry is NaN or infinite.
+    #[error("mass or inertia is not finite (mass {mass} kg)")]
+    NotFinite {
+        /// Mass [kg].
+        mass: f64,
+    },
+    /// The symmetric eigensolver ran out of its budget.
+    #[error("the principal moments did not converge in {iterations} sweeps")]
+    EigenBudget {
+        /// The budget [-].
+        iterations: usize,
+    },
+    /// The principal axes came out non-orthonormal (the rotation extraction
+    /// would not converge).
+    #[error("the principal axes are not orthonormal (error {error:e}) after {iterations} iterations")]
+    RotationBudget {
+        /// The budget [-].
+        iterations: usize,
+        /// ‖VᵀV − I‖ left [-].
+        error: f64,
+    },
+}
+
+/// Principal moments [kg m²] and the rotation from principal to engine axes
+/// of `inertia` [kg m²], with every iterative step on a budget: nalgebra's
+/// `SymmetricEigen::new` and `UnitQuaternion::from_matrix` loop for ever on
+/// tensors of 1e30 kg m² (issue 9).
+pub fn principal_frame(
+    mass: f64,
+    inertia: Matrix,
+) -> Result<([f64; 3], rapier3d_f64::na::UnitQuaternion<f64>), FrameError> {
     use rapier3d_f64::na;
     let c = inertia.to_cols_array();
+    if !mass.is_finite() || c.iter().any(|x| !x.is_finite()) {
+        return Err(FrameError::NotFinite { mass });
+    }
     let m = na::Matrix3::from_column_slice(&c);
-    let eig = na::SymmetricEigen::new(m);
+    let eig = na::SymmetricEigen::try_new(m, f64::EPSILON, EIGEN_MAX_ITERATIONS).ok_or(
+        FrameError::EigenBudget {
+            iterations: EIGEN_MAX_ITERATIONS,
+        },
+    )?;
     let mut v = eig.eigenvectors;
     if v.determinant() < 0.0 {
         v.column_mut(2).neg_mut();
     }
-    let rot = na::UnitQuaternion::from_matrix(&v);
+    let error = (v.transpose() * v - na::Matrix3::identity()).norm();
+    if error.is_nan() || error > ORTHONORMALITY_TOLERANCE {
+        return Err(FrameError::RotationBudget {
+            iterations: ROTATION_MAX_ITERATIONS,
+            error,
+        });
+    }
+    let rot = na::Rotation3::from_matrix_eps(
+        &v,
+        f64::EPSILON,
+        ROTATION_MAX_ITERATIONS,
+        na::Rotation3::from_matrix_unchecked(v),
+    );
+    let p = eig.eigenvalues;
+    Ok((
+        [p[0], p[1], p[2]],
+        na::UnitQuaternion::from_rotation_matrix(&rot),
+    ))
+}
+
+/// Mass properties of a body with its mass centre at its origin: the
+/// principal moments and frame from nalgebra's symmetric eigensolver (glam's
+/// closed form loses ~1e-3 kg m² on near-degenerate tensors), on a budget.
+/// A tensor [`principal_frame`] refuses gets the identity frame with the
+/// diagonal as moments ([`crate::Machine::new`] refuses such bodies first).
+pub fn mass_properties(mass: f64, inertia: Matrix) -> MassProperties {
+    let (p, rot) = principal_frame(mass, inertia).unwrap_or_else(|_| {
+        let d = [inertia.x_axis.x, inertia.y_axis.y, inertia.z_axis.z];
+        (d, rapier3d_f64::na::UnitQuaternion::identity())
+    });
     let q = rot.quaternion();
     let rotation = rapier3d_f64::math::Rotation::from_xyzw(q.i, q.j, q.k, q.w);
-    let p = eig.eigenvalues;
     MassProperties::with_principal_inertia_frame(
         Vector::ZERO,
         mass,

@@ -70,6 +70,17 @@ pub enum Failure {
         /// Time off the road [s].
         airborne_s: f64,
     },
+    /// A tire force alternated in sign every step: numerical chatter of a
+    /// tire too stiff for the step (see `multibody::chatter`).
+    #[error("the {wheel} tire's {force} chattered at t = {t_s} s (sign alternating every step)")]
+    Chatter {
+        /// Time of the failing step [s].
+        t_s: f64,
+        /// `rear` or `front`.
+        wheel: String,
+        /// `fx` or `fy`.
+        force: String,
+    },
     /// A suspension reached the end of its travel.
     #[error("the {suspension} bottomed at t = {t_s} s (travel {travel_m} m)")]
     SuspensionBottomed {
@@ -84,7 +95,7 @@ pub enum Failure {
 
 impl Failure {
     /// Short status word: `diverged`, `capsized`, `tire_lost`,
-    /// `wheel_left_road`, `suspension_bottomed`.
+    /// `wheel_left_road`, `suspension_bottomed`, `chatter`.
     pub fn status(&self) -> &'static str {
         match self {
             Failure::Diverged { .. } => "diverged",
@@ -92,6 +103,7 @@ impl Failure {
             Failure::TireLost { .. } => "tire_lost",
             Failure::WheelLeftRoad { .. } => "wheel_left_road",
             Failure::SuspensionBottomed { .. } => "suspension_bottomed",
+            Failure::Chatter { .. } => "chatter",
         }
     }
 
@@ -102,7 +114,8 @@ impl Failure {
             | Failure::Capsized { t_s, .. }
             | Failure::TireLost { t_s, .. }
             | Failure::WheelLeftRoad { t_s, .. }
-            | Failure::SuspensionBottomed { t_s, .. } => t_s,
+            | Failure::SuspensionBottomed { t_s, .. }
+            | Failure::Chatter { t_s, .. } => t_s,
         }
     }
 }

@@ -35,6 +35,7 @@
 pub mod actuation;
 pub mod axes;
 pub mod bodies;
+pub mod chatter;
 pub mod config;
 pub mod contact;
 pub mod engine;

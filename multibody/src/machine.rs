@@ -85,6 +85,8 @@ pub struct Machine {
     pub(crate) airborne: [f64; 2],
     pub(crate) inputs: Inputs,
     pub(crate) external_torque: Vector,
+    /// Sign-alternation counters of the tire forces.
+    pub(crate) chatter: crate::chatter::Detector,
 }
 
 /// State that a failing interval rolls back.
@@ -94,6 +96,7 @@ struct Snapshot {
     slips: [SlipState; 2],
     airborne: [f64; 2],
     inputs: Inputs,
+    chatter: crate::chatter::Detector,
 }
 
 fn config_error(field: &str, value: f64, rule: &str) -> BuildError {
@@ -180,6 +183,7 @@ impl Machine {
             [tires[0].radial_stiffness, tires[1].radial_stiffness],
         );
         let split = split(vehicle, &spec, &layout)?;
+        crate::bodies::check_principal_frames(&split)?;
         let susp = suspensions(vehicle, &spec, &split, &layout);
         let ground = Ground::new(&config.road);
         let gravity = if config.gravity {
@@ -231,6 +235,7 @@ impl Machine {
             airborne: [0.0; 2],
             inputs: Inputs::default(),
             external_torque: Vector::ZERO,
+            chatter: crate::chatter::Detector::default(),
         };
         m.set_straight_running(0.0);
         Ok(m)
@@ -298,6 +303,7 @@ impl Machine {
         }
         self.t = 0.0;
         self.slips = [SlipState::default(); 2];
+        self.chatter = crate::chatter::Detector::default();
         self.airborne = [0.0; 2];
         self.inputs = Inputs::default();
     }
@@ -605,6 +611,7 @@ impl Machine {
             return Ok(());
         }
         let n = (dt / self.config.dt_s - 1e-9).ceil().max(1.0) as usize;
+        let n = n.max(self.stiffness_substeps(dt, n));
         let h = dt / n as f64;
         let snapshot = Snapshot {
             sets: self.engine.sets.clone(),
@@ -612,6 +619,7 @@ impl Machine {
             slips: self.slips,
             airborne: self.airborne,
             inputs: self.inputs,
+            chatter: self.chatter,
         };
         self.inputs = *inputs;
         for _ in 0..n {
@@ -621,6 +629,7 @@ impl Machine {
                 self.slips = snapshot.slips;
                 self.airborne = snapshot.airborne;
                 self.inputs = snapshot.inputs;
+                self.chatter = snapshot.chatter;
                 return Err(f);
             }
         }
@@ -651,6 +660,13 @@ impl Machine {
                         t_s: t_end,
                         wheel: name.into(),
                         sigma: e.forces.sigma,
+                    });
+                }
+                if let Some(c) = self.chatter.push(i, e.forces.x, e.forces.y, e.load) {
+                    return Err(Failure::Chatter {
+                        t_s: t_end,
+                        wheel: name.into(),
+                        force: c.name().into(),
                     });
                 }
                 if e.contact.penetration > 0.0 {

@@ -54,6 +54,28 @@ pub const WOBBLE_MIN_HZ: f64 = 4.0;
 /// Real modes faster than this are wheel-spin or other fast modes [1/s].
 pub const FAST_REAL: f64 = 20.0;
 
+/// Sweep budget of the real Schur decomposition behind the eigenvalues: a
+/// 9×9 matrix converges in a few dozen; nalgebra's default is unbounded and
+/// loops for ever on a Jacobian with entries of 1e30 (issue 9).
+pub const SCHUR_MAX_ITERATIONS: usize = 10_000;
+
+/// Why a linearization failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LinearizeError {
+    /// The operating point could not be trimmed.
+    #[error(transparent)]
+    Trim(#[from] TrimError),
+    /// The Jacobian has a NaN or infinite entry.
+    #[error("the Jacobian of the equations of motion is not finite")]
+    NotFinite,
+    /// The Schur decomposition ran out of its budget.
+    #[error("the eigenvalues did not converge in {iterations} Schur iterations")]
+    EigenBudget {
+        /// The budget [-].
+        iterations: usize,
+    },
+}
+
 /// Reduced-state derivative ż = F(z) under inputs; u, v are Σ1 velocities of
 /// A, so u̇ = Ẍ + ψ̇ v, v̇ = Ÿ − ψ̇ u at ψ = 0.
 fn reduced<S: Scalar>(m: &Model, z: &[S; N_REDUCED], u: &Inputs) -> [S; N_REDUCED] {
@@ -76,7 +98,7 @@ fn reduced<S: Scalar>(m: &Model, z: &[S; N_REDUCED], u: &Inputs) -> [S; N_REDUCE
 
 /// Linearize about straight running at `speed` [m/s], with the drive torque
 /// that holds the speed (the zero-yaw-rate trim).
-pub fn straight(model: &Model, speed: f64) -> Result<Linearization, TrimError> {
+pub fn straight(model: &Model, speed: f64) -> Result<Linearization, LinearizeError> {
     let t = trim::solve(
         model,
         &TrimTarget {
@@ -85,7 +107,7 @@ pub fn straight(model: &Model, speed: f64) -> Result<Linearization, TrimError> {
             front_split: model.vehicle().drive.front_split,
         },
     )?;
-    Ok(about(model, &t.state, &t.inputs))
+    about(model, &t.state, &t.inputs)
 }
 
 /// The Jacobian ∂ż/∂z at a state (ψ taken as zero) and inputs.
@@ -113,12 +135,24 @@ pub fn jacobian(
     SMatrix::from_fn(|i, j| f[i].eps.0.map_or(0.0, |e| e[j]))
 }
 
-/// Linearize about a given steady state and inputs.
-pub fn about(model: &Model, state: &State, inputs: &Inputs) -> Linearization {
+/// Linearize about a given steady state and inputs; the eigen decomposition
+/// is on the [`SCHUR_MAX_ITERATIONS`] budget.
+pub fn about(
+    model: &Model,
+    state: &State,
+    inputs: &Inputs,
+) -> Result<Linearization, LinearizeError> {
     let a = jacobian(model, state, inputs);
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(LinearizeError::NotFinite);
+    }
     let speed = state.qd[X].hypot(state.qd[Y]);
     let radius = model.vehicle().geometry.rear_radius;
-    let eigenvalues = a.complex_eigenvalues();
+    let eigenvalues = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, SCHUR_MAX_ITERATIONS)
+        .ok_or(LinearizeError::EigenBudget {
+            iterations: SCHUR_MAX_ITERATIONS,
+        })?
+        .complex_eigenvalues();
     let mut raw: Vec<(Complex<f64>, [f64; N_REDUCED])> = eigenvalues
         .iter()
         .filter(|l| l.im >= 0.0)
@@ -141,7 +175,7 @@ pub fn about(model: &Model, state: &State, inputs: &Inputs) -> Linearization {
             frequency_hz: l.im / (2.0 * std::f64::consts::PI),
         })
         .collect();
-    Linearization { speed, eigen }
+    Ok(Linearization { speed, eigen })
 }
 
 /// Magnitudes of an eigenvector's components, made comparable: angles [rad],

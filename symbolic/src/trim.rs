@@ -68,8 +68,17 @@ pub enum TrimError {
 
 /// Newton iteration limit.
 pub const MAX_ITERATIONS: usize = 60;
-/// Convergence: residual norm of the EOMs [N, N m].
+/// Convergence: residual norm of the EOMs [N, N m], the floor for a
+/// machine of ordinary stiffness.
 pub const TOLERANCE: f64 = 1e-9;
+/// Convergence relative to the problem's scale: the residual may also be
+/// this many times the round-off floor ε·‖|J|·|z|‖ (the residual a change of
+/// one ulp in every unknown makes), so stiff tires (B·C·D ≈ 1e8, whose
+/// floor is ≈ 1e-8) converge too [-].
+pub const ROUNDOFF_FACTOR: f64 = 64.0;
+
+/// Smallest fraction of a Newton step the backtracking tries [-].
+pub const MIN_STEP_FRACTION: f64 = 1e-3;
 
 /// Largest |roll| a trim may have [rad] (a lean past 80° is no steady turn).
 pub const MAX_ROLL_RAD: f64 = 1.4;
@@ -107,6 +116,24 @@ fn residual<S: Scalar>(m: &Model, t: &TrimTarget, z: &[S; N]) -> [S; N] {
             .zip(&qdd)
             .fold(-rhs[i] - ev.lagrange[i], |acc, (mij, a)| acc + *mij * *a)
     })
+}
+
+/// The convergence tolerance at unknowns `z` with Jacobian `jac`: the larger
+/// of [`TOLERANCE`] and [`ROUNDOFF_FACTOR`] times the round-off floor.
+fn tolerance(jac: &SMatrix<f64, N, N>, z: &[f64; N]) -> f64 {
+    let floor = (0..N)
+        .map(|i| {
+            let row: f64 = (0..N).map(|j| (jac[(i, j)] * z[j]).abs()).sum();
+            row * row
+        })
+        .sum::<f64>()
+        .sqrt()
+        * f64::EPSILON;
+    if floor.is_finite() {
+        TOLERANCE.max(ROUNDOFF_FACTOR * floor)
+    } else {
+        TOLERANCE
+    }
 }
 
 fn check(field: &'static str, value: f64, ok: bool, rule: &'static str) -> Result<(), TrimError> {
@@ -154,7 +181,14 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
     let mut res = residual(model, target, &z);
     let mut norm = res.iter().map(|x| x * x).sum::<f64>().sqrt();
     let mut iterations = 0;
-    while norm > TOLERANCE {
+    loop {
+        let zd: [DualSVec64<N>; N] =
+            std::array::from_fn(|i| DualSVec64::from_re(z[i]).derivative(i));
+        let rd = residual(model, target, &zd);
+        let jac = SMatrix::<f64, N, N>::from_fn(|i, j| rd[i].eps.0.map_or(0.0, |e| e[j]));
+        if norm <= tolerance(&jac, &z) {
+            break;
+        }
         if iterations == MAX_ITERATIONS {
             return Err(TrimError::NoConvergence {
                 iterations,
@@ -162,10 +196,6 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
             });
         }
         iterations += 1;
-        let zd: [DualSVec64<N>; N] =
-            std::array::from_fn(|i| DualSVec64::from_re(z[i]).derivative(i));
-        let rd = residual(model, target, &zd);
-        let jac = SMatrix::<f64, N, N>::from_fn(|i, j| rd[i].eps.0.map_or(0.0, |e| e[j]));
         let b = SVector::<f64, N>::from_fn(|i, _| -res[i]);
         let step = jac.lu().solve(&b).ok_or(TrimError::NoConvergence {
             iterations,
@@ -177,11 +207,18 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
             let trial: [f64; N] = std::array::from_fn(|i| z[i] + alpha * step[i]);
             let rt = residual(model, target, &trial);
             let nt = rt.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if nt.is_finite() && (nt < norm || alpha < 1e-3) {
+            if nt.is_finite() && (nt < norm || alpha < MIN_STEP_FRACTION) {
                 z = trial;
                 res = rt;
                 norm = nt;
                 break;
+            }
+            if alpha < MIN_STEP_FRACTION {
+                // Every trial non-finite: the line search has its budget too.
+                return Err(TrimError::NoConvergence {
+                    iterations,
+                    residual: norm,
+                });
             }
             alpha *= 0.5;
         }

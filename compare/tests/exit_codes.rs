@@ -1,0 +1,171 @@
+//! The `awd` exit codes (0 ok, 1 bad input, 2 usage, 3 a run failed) and
+//! negative numbers as option values (issue 9, item 5).
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use common::{Scratch, fixture, repo_root};
+
+const AWD: &str = env!("CARGO_BIN_EXE_awd");
+
+fn awd(args: &[&str]) -> Output {
+    Command::new(AWD)
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .expect("run awd")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn path_str(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+/// Reference: the documented table. Bug caught: codes changed or undocumented.
+#[test]
+fn help_documents_the_exit_codes() {
+    let o = awd(&["--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&o.stdout);
+    for line in ["Exit codes:", "  0  ", "  1  bad input", "  2  usage", "  3  a run"] {
+        assert!(text.contains(line), "{line:?} missing from\n{text}");
+    }
+    assert_eq!(awd(&["fly"]).status.code(), Some(2), "usage error");
+}
+
+/// Reference: clap would read `-15` as a flag. Bug caught: "unexpected
+/// argument '-1'" (usage, 2) instead of the physics rule (bad input, 1).
+#[test]
+fn negative_values_reach_the_physics_check() {
+    for (args, needle) in [
+        (vec!["--speed", "-15", "--yaw-rate", "0.075"], "argument `--speed` = -15"),
+        (vec!["--speed", "-inf", "--yaw-rate", "0"], "argument `--speed` = -inf"),
+        (
+            vec!["--speed", "15", "--yaw-rate", "-0.075", "--split", "-0.1"],
+            "argument `--split` = -0.1",
+        ),
+    ] {
+        let mut a = vec!["trim"];
+        a.extend(args);
+        let o = awd(&a);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{}", stderr(&o));
+    }
+    let o = awd(&["linearize", "--speeds", "-5,10"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("argument `--speeds` = -5"), "{}", stderr(&o));
+    let o = awd(&["trim", "--vehicle", "missing.toml", "--speed", "15", "--yaw-rate", "0"]);
+    assert_eq!(o.status.code(), Some(1), "a missing file is bad input");
+}
+
+/// A manoeuvre that capsizes the machine within a second: a held −25 N m
+/// steering torque with no rider on the yaw rate.
+const CAPSIZE: &str = r#"
+name = "capsize"
+description = "a held steering torque throws the machine over"
+duration_s = 3.0
+output_rate_hz = 100.0
+control_rate_hz = 100.0
+
+[initial]
+speed_mps = 10.0
+
+[inputs.tau_steer]
+kind = "table"
+t_s = [0.2, 0.4]
+value = [0.0, -25.0]
+"#;
+
+/// Reference: the documented codes. Bug caught: a capsized run exiting 0
+/// (a script cannot tell), or its outputs not written.
+#[test]
+fn a_failed_run_exits_3_with_its_outputs_written() {
+    let s = Scratch::new("exit-capsize");
+    let m = s.path().join("capsize.toml");
+    std::fs::write(&m, CAPSIZE).unwrap();
+    let out = s.path().join("out");
+    let o = awd(&[
+        "simulate",
+        "--manoeuvre",
+        path_str(&m),
+        "--out",
+        path_str(&out),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+            .unwrap();
+    assert_ne!(summary["status"], "ok");
+    assert!(out.join("timeseries.csv").is_file());
+    // The same machine on the default steady turn is fine: exit 0.
+    let out_ok = s.path().join("ok");
+    let o = awd(&[
+        "simulate",
+        "--manoeuvre",
+        path_str(&fixture("manoeuvres/minor_steer_torque.toml")),
+        "--out",
+        path_str(&out_ok),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+/// Reference: each speed is independent. Bug caught: one failing speed
+/// aborting the list, or the failure hidden behind exit 0.
+#[test]
+fn linearize_reports_a_failing_speed_and_carries_on() {
+    let o = awd(&["linearize", "--speeds", "5,1e-6,10", "--json"]);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let speeds = v["speeds"].as_array().unwrap();
+    assert_eq!(speeds.len(), 3);
+    assert!(!speeds[0]["eigenvalues"].as_array().unwrap().is_empty());
+    assert!(speeds[0].get("error").is_none());
+    assert!(speeds[1]["eigenvalues"].as_array().unwrap().is_empty());
+    assert!(speeds[1]["error"].as_str().unwrap().contains("m/s"));
+    assert!(!speeds[2]["eigenvalues"].as_array().unwrap().is_empty());
+    assert!(stderr(&o).contains("1e-6") || stderr(&o).contains("0.000001"));
+}
+
+/// Reference: the documented budgets of `compare::budget`, against the
+/// issue's examples (`duration_s = 1e7` grew memory for ever,
+/// `control_rate_hz = 1e6` ran for minutes). Bug caught: an unbounded run
+/// accepted instead of refused up front with the numbers.
+#[test]
+fn runs_past_the_budget_are_refused_up_front_with_the_numbers() {
+    let s = Scratch::new("exit-budget");
+    let base = std::fs::read_to_string(fixture("manoeuvres/steady_turn.toml")).unwrap();
+    for (from, to, needle) in [
+        ("duration_s = 30.0", "duration_s = 1e7", "control steps"),
+        (
+            "control_rate_hz = 100.0",
+            "control_rate_hz = 1e6",
+            "control steps",
+        ),
+    ] {
+        assert!(base.contains(from));
+        let m = s.path().join("big.toml");
+        std::fs::write(&m, base.replacen(from, to, 1)).unwrap();
+        let out = s.path().join("out");
+        let started = std::time::Instant::now();
+        let o = awd(&[
+            "simulate",
+            "--manoeuvre",
+            path_str(&m),
+            "--out",
+            path_str(&out),
+            "--json",
+        ]);
+        assert!(started.elapsed().as_secs_f64() < 10.0, "refused up front");
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        let err = stderr(&o);
+        assert!(err.contains("run budget") && err.contains(needle), "{err}");
+        assert!(!out.exists(), "nothing written");
+    }
+}
