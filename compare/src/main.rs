@@ -246,7 +246,9 @@ fn main() -> ExitCode {
     // SIGINT/SIGTERM: remove this run's staging directories, then exit as
     // a shell expects of a signalled process (128 + signal number).
     if let Err(e) = compare::signals::install(staging::cleanup_active, EXIT_INTERRUPTED) {
-        eprintln!("warning: no signal handler, an interrupted run leaves its staging directory: {e}");
+        eprintln!(
+            "warning: no signal handler, an interrupted run leaves its staging directory: {e}"
+        );
     }
     let result = match cli.command {
         Command::Trim(a) => cmd_trim(&a),
@@ -454,7 +456,8 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<Outcome> {
     if a.equivalent && a.model != ModelKind::Multibody {
         bail!("--equivalent applies to --model multibody only");
     }
-    let multibody_dt = (a.model == ModelKind::Multibody).then_some(multibody::Config::default().dt_s);
+    let multibody_dt =
+        (a.model == ModelKind::Multibody).then_some(multibody::Config::default().dt_s);
     compare::budget::check(&manoeuvre, multibody_dt)?;
     let stage = Staging::begin(&a.out)?;
     let result = match a.model {

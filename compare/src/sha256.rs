@@ -73,7 +73,11 @@ pub fn digest(data: &[u8]) -> [u8; 32] {
     let mut tail = [0u8; 2 * BLOCK];
     tail[..rest.len()].copy_from_slice(rest);
     tail[rest.len()] = 0x80;
-    let len = if rest.len() + 9 <= BLOCK { BLOCK } else { 2 * BLOCK };
+    let len = if rest.len() + 9 <= BLOCK {
+        BLOCK
+    } else {
+        2 * BLOCK
+    };
     let bits = (data.len() as u64).wrapping_mul(8);
     tail[len - 8..len].copy_from_slice(&bits.to_be_bytes());
     for block in tail[..len].chunks_exact(BLOCK) {

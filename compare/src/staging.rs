@@ -15,8 +15,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use serde::Serialize;
 use crate::output::{self, OutputError};
+use serde::Serialize;
 
 /// File name of the completion manifest, written last into every output directory.
 pub const MANIFEST_FILE: &str = "manifest.json";
@@ -195,8 +195,7 @@ impl Staging {
                     .map(|n| n.to_string_lossy().replace(STAGING_INFIX, RETIRED_INFIX))
                     .unwrap_or_default(),
             );
-            fs::rename(&target, &retired)
-                .map_err(io(&target, "move the previous output aside"))?;
+            fs::rename(&target, &retired).map_err(io(&target, "move the previous output aside"))?;
             fs::rename(&self.dir, &target)
                 .map_err(io(&target, "rename the new output into place"))?;
             fs::remove_dir_all(&retired).map_err(io(&retired, "remove the previous output"))?;

@@ -81,7 +81,11 @@ fn a_run_into_a_locked_output_is_refused() {
     lock.try_lock().expect("the test takes the lock");
     let o = run(&out, SHORT);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    assert!(stderr(&o).contains("another awd run is writing"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("another awd run is writing"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!out.exists(), "nothing written");
     drop(lock);
     let o = run(&out, SHORT);
@@ -132,7 +136,10 @@ fn sigint_removes_the_staging_directory_and_keeps_the_old_output() {
         .unwrap();
     let started = Instant::now();
     while hidden(s.path(), ".out.awd-staging-").is_empty() {
-        assert!(started.elapsed() < Duration::from_secs(20), "no staging dir");
+        assert!(
+            started.elapsed() < Duration::from_secs(20),
+            "no staging dir"
+        );
         std::thread::sleep(Duration::from_millis(5));
     }
     let kill = Command::new("kill")

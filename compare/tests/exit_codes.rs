@@ -32,7 +32,13 @@ fn help_documents_the_exit_codes() {
     let o = awd(&["--help"]);
     assert_eq!(o.status.code(), Some(0));
     let text = String::from_utf8_lossy(&o.stdout);
-    for line in ["Exit codes:", "  0  ", "  1  bad input", "  2  usage", "  3  a run"] {
+    for line in [
+        "Exit codes:",
+        "  0  ",
+        "  1  bad input",
+        "  2  usage",
+        "  3  a run",
+    ] {
         assert!(text.contains(line), "{line:?} missing from\n{text}");
     }
     assert_eq!(awd(&["fly"]).status.code(), Some(2), "usage error");
@@ -43,8 +49,14 @@ fn help_documents_the_exit_codes() {
 #[test]
 fn negative_values_reach_the_physics_check() {
     for (args, needle) in [
-        (vec!["--speed", "-15", "--yaw-rate", "0.075"], "argument `--speed` = -15"),
-        (vec!["--speed", "-inf", "--yaw-rate", "0"], "argument `--speed` = -inf"),
+        (
+            vec!["--speed", "-15", "--yaw-rate", "0.075"],
+            "argument `--speed` = -15",
+        ),
+        (
+            vec!["--speed", "-inf", "--yaw-rate", "0"],
+            "argument `--speed` = -inf",
+        ),
         (
             vec!["--speed", "15", "--yaw-rate", "-0.075", "--split", "-0.1"],
             "argument `--split` = -0.1",
@@ -58,8 +70,20 @@ fn negative_values_reach_the_physics_check() {
     }
     let o = awd(&["linearize", "--speeds", "-5,10"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    assert!(stderr(&o).contains("argument `--speeds` = -5"), "{}", stderr(&o));
-    let o = awd(&["trim", "--vehicle", "missing.toml", "--speed", "15", "--yaw-rate", "0"]);
+    assert!(
+        stderr(&o).contains("argument `--speeds` = -5"),
+        "{}",
+        stderr(&o)
+    );
+    let o = awd(&[
+        "trim",
+        "--vehicle",
+        "missing.toml",
+        "--speed",
+        "15",
+        "--yaw-rate",
+        "0",
+    ]);
     assert_eq!(o.status.code(), Some(1), "a missing file is bad input");
 }
 
@@ -99,8 +123,7 @@ fn a_failed_run_exits_3_with_its_outputs_written() {
     ]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
-            .unwrap();
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_ne!(summary["status"], "ok");
     assert!(out.join("timeseries.csv").is_file());
     // The same machine on the default steady turn is fine: exit 0.

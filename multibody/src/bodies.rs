@@ -291,12 +291,12 @@ pub(crate) fn check_principal_frames(split: &Split) -> Result<(), crate::error::
     ];
     for (body, part) in named {
         let Some(p) = part else { continue };
-        crate::engine::principal_frame(p.mass, crate::axes::tensor_to_engine(p.inertia)).map_err(|e| {
-            crate::error::BuildError::Split {
+        crate::engine::principal_frame(p.mass, crate::axes::tensor_to_engine(p.inertia)).map_err(
+            |e| crate::error::BuildError::Split {
                 body: body.to_string(),
                 detail: format!("principal frame: {e}"),
-            }
-        })?;
+            },
+        )?;
     }
     Ok(())
 }

@@ -121,7 +121,15 @@ fn slip_stiffness(
             alpha: (e.slip.tan_alpha + dt).atan(),
             camber: e.contact.camber,
         };
-        crate::tire::evaluate(law, &ts.params, &ts.combined, ts.radius, e.load, &slip, e.mu)
+        crate::tire::evaluate(
+            law,
+            &ts.params,
+            &ts.combined,
+            ts.radius,
+            e.load,
+            &slip,
+            e.mu,
+        )
     };
     let d = STIFFNESS_PROBE_SLIP;
     let kx = (at(d, 0.0).x - at(-d, 0.0).x) / (2.0 * d);

@@ -38,7 +38,9 @@ pub enum FrameError {
     },
     /// The principal axes came out non-orthonormal (the rotation extraction
     /// would not converge).
-    #[error("the principal axes are not orthonormal (error {error:e}) after {iterations} iterations")]
+    #[error(
+        "the principal axes are not orthonormal (error {error:e}) after {iterations} iterations"
+    )]
     RotationBudget {
         /// The budget [-].
         iterations: usize,

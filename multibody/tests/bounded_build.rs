@@ -20,7 +20,9 @@ const BUILD_LIMIT_S: u64 = 20;
 fn build_within_limit(v: vehicle::Vehicle, config: Config) -> Result<(), String> {
     let (tx, rx) = mpsc::channel();
     std::thread::spawn(move || {
-        let r = Machine::new(&v, &config).map(|_| ()).map_err(|e| e.to_string());
+        let r = Machine::new(&v, &config)
+            .map(|_| ())
+            .map_err(|e| e.to_string());
         let _ = tx.send(r);
     });
     rx.recv_timeout(Duration::from_secs(BUILD_LIMIT_S))
@@ -49,6 +51,9 @@ fn extreme_vehicles_build_or_are_refused_within_the_budget() {
             edit(&mut v);
             let r = build_within_limit(v, config);
             println!("{name}: {r:?}");
+            // Each of these leaves a non-finite tensor: refused by name.
+            let err = r.expect_err(name);
+            assert!(err.contains("principal frame"), "{name}: {err}");
         }
     }
 }

@@ -66,7 +66,10 @@ fn longest_alternation(x: &[f64]) -> usize {
 fn chatter_without_the_stable_step_rule_stops_the_run_by_name() {
     let (failure, fx, _) = coast(30.0, false, 0.5);
     let f = failure.expect("chatter must not pass as ok");
-    println!("30x, rule off: {f}; last rear Fx {:?}", &fx[fx.len().saturating_sub(4)..]);
+    println!(
+        "30x, rule off: {f}; last rear Fx {:?}",
+        &fx[fx.len().saturating_sub(4)..]
+    );
     assert_eq!(f.status(), "chatter", "{f}");
     assert!(f.to_string().contains("chattered"));
 }
@@ -78,7 +81,8 @@ fn chatter_without_the_stable_step_rule_stops_the_run_by_name() {
 /// left at high stiffness, or a step rule that changes the physics.
 #[test]
 fn the_stable_step_rule_runs_1000x_the_slip_stiffness_cleanly() {
-    let duration = 0.3;
+    // Short: at 1000× the rule takes ≈ 400 sub-steps per millisecond.
+    let duration = 0.04;
     let (f1, fx1, v1) = coast(1.0, true, duration);
     assert!(f1.is_none(), "{f1:?}");
     for factor in [30.0, 1000.0] {

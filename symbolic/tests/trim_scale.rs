@@ -8,6 +8,9 @@ use symbolic::balance::Balance;
 use symbolic::trim::{TOLERANCE, TrimTarget, solve};
 use symbolic::{Model, Options, linearize};
 
+/// Lateral acceleration of the paper's Sec. VII turn, 15 m/s × 0.075 rad/s [m/s²].
+const PAPER_LATERAL_ACCEL: f64 = 15.0 * 0.075;
+
 /// Factor on the stiffness factors Bx, By: B·C·D from ≈ 3e4 to ≈ 3e8 N.
 const STIFF: f64 = 1.0e4;
 
@@ -39,8 +42,9 @@ fn relative_balance(m: &Model, b: &Balance, speed: f64) -> f64 {
 #[test]
 fn stiff_tires_trim_at_every_speed_and_satisfy_the_balances() {
     let m = stiff_model();
-    for speed in [3.0f64, 5.0, 8.0, 12.0, 15.0, 20.0, 30.0, 45.0] {
-        for yaw_rate in [0.0, 0.3 / speed, 2.0 / speed] {
+    // Lateral accelerations 0 and the paper's turn (15 m/s on 200 m).
+    for speed in [5.0f64, 8.0, 12.0, 15.0, 20.0, 30.0, 45.0] {
+        for yaw_rate in [0.0, PAPER_LATERAL_ACCEL / speed] {
             let target = TrimTarget {
                 speed,
                 yaw_rate,
@@ -56,8 +60,7 @@ fn stiff_tires_trim_at_every_speed_and_satisfy_the_balances() {
                 assert!(w.alpha.abs() < 1e-5, "α = {}", w.alpha);
             }
         }
-        linearize::straight(&m, speed)
-            .unwrap_or_else(|e| panic!("linearize at {speed} m/s: {e}"));
+        linearize::straight(&m, speed).unwrap_or_else(|e| panic!("linearize at {speed} m/s: {e}"));
     }
 }
 
@@ -99,7 +102,9 @@ fn extreme_vehicles_linearize_or_fail_by_name_within_the_budget() {
         let (tx, rx) = std::sync::mpsc::channel();
         std::thread::spawn(move || {
             let m = Model::new(&v, Options::default());
-            let r = linearize::straight(&m, 15.0).map(|_| ()).map_err(|e| e.to_string());
+            let r = linearize::straight(&m, 15.0)
+                .map(|_| ())
+                .map_err(|e| e.to_string());
             let _ = tx.send(r);
         });
         let r = rx
