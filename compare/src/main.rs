@@ -138,8 +138,8 @@ struct LinearizeArgs {
         long,
         value_delimiter = ',',
         required = true,
-        num_args = 1..,
-        allow_negative_numbers = true
+        num_args = 1,
+        allow_hyphen_values = true
     )]
     speeds: Vec<f64>,
     /// Print one JSON object instead of a table.

@@ -143,7 +143,8 @@ fn a_failed_run_exits_3_with_its_outputs_written() {
 /// aborting the list, or the failure hidden behind exit 0.
 #[test]
 fn linearize_reports_a_failing_speed_and_carries_on() {
-    let o = awd(&["linearize", "--speeds", "5,1e-6,10", "--json"]);
+    // 300 m/s: no straight-running trim (the drag outgrows the tire's grip).
+    let o = awd(&["linearize", "--speeds", "5,300,10", "--json"]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let speeds = v["speeds"].as_array().unwrap();
@@ -153,7 +154,7 @@ fn linearize_reports_a_failing_speed_and_carries_on() {
     assert!(speeds[1]["eigenvalues"].as_array().unwrap().is_empty());
     assert!(speeds[1]["error"].as_str().unwrap().contains("m/s"));
     assert!(!speeds[2]["eigenvalues"].as_array().unwrap().is_empty());
-    assert!(stderr(&o).contains("1e-6") || stderr(&o).contains("0.000001"));
+    assert!(stderr(&o).contains("300 m/s"), "{}", stderr(&o));
 }
 
 /// Reference: the documented budgets of `compare::budget`, against the
