@@ -13,6 +13,7 @@
 #![warn(missing_docs)]
 
 pub mod awd;
+pub mod budget;
 pub mod comparison;
 pub mod controls;
 pub mod family_modes;
@@ -31,6 +32,9 @@ pub mod report;
 pub mod rider;
 pub mod road_file;
 pub mod run;
+pub mod sha256;
+pub mod signals;
+pub mod staging;
 pub mod steady_family;
 pub mod steady_turn;
 pub mod trim_report;
