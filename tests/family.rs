@@ -75,17 +75,12 @@ fn assert_same_turn(rows: &[FamilyRow], symbolic: &str, multibody: &str) {
 fn the_family_agrees_where_its_physics_is_the_same() {
     let v = vehicle();
     let thin = compare::report::workbench_symbolic_options();
-    let rows = table(
-        &v,
-        &manoeuvre("steady_turn"),
-        thin,
-        compare::report::toroidal_options(thin),
-    )
-    .expect("the steady turn has speed and yaw-rate loops");
+    let rows = table(&v, &manoeuvre("steady_turn"), thin)
+        .expect("the steady turn has speed and yaw-rate loops");
     for r in &rows {
         assert_eq!(r.status, STATUS_OK, "{}: {}", r.model, r.status);
     }
-    assert_same_turn(&rows, "symbolic_toroidal", "multibody_torus_equivalent");
+    assert_same_turn(&rows, "symbolic_toroidal_static", "multibody_torus_equivalent");
     assert_same_turn(&rows, "symbolic", "multibody_equivalent");
 }
 

@@ -83,19 +83,21 @@ fn multibody_modes(
 
 /// The compared modes of every family member at `speed` [m/s], in
 /// [`MEMBERS`] order, computed in parallel.
-pub fn family_modes(
-    vehicle: &Vehicle,
-    thin: Options,
-    toroidal: Options,
-    speed: f64,
-) -> Vec<ModelModes> {
+pub fn family_modes(vehicle: &Vehicle, thin: Options, speed: f64) -> Vec<ModelModes> {
     use rayon::prelude::*;
     MEMBERS
         .par_iter()
         .map(|&member| {
             let result = match member {
                 Member::SymbolicThin => symbolic_modes(vehicle, thin, speed),
-                Member::SymbolicToroidal => symbolic_modes(vehicle, toroidal, speed),
+                Member::SymbolicToroidalStatic => symbolic_modes(
+                    vehicle,
+                    crate::steady_family::toroidal_static_options(thin),
+                    speed,
+                ),
+                Member::SymbolicToroidal => {
+                    symbolic_modes(vehicle, crate::steady_family::toroidal_options(thin), speed)
+                }
                 m => multibody_modes(vehicle, &crate::steady_family::multibody_config(m), speed),
             };
             let (modes, status) = match result {

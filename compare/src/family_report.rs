@@ -38,7 +38,8 @@ pub fn family_markdown(rows: &[FamilyRow], speed_mps: f64, yaw_rate_radps: f64) 
         o,
         "Symbolic rows are exact trims; multibody rows are the closed-loop steady-turn \
          manoeuvre run to steady state, averaged over its last seconds (± half the \
-         spread over that window). Each row adds physics to the one above it.\n"
+         spread over that window). Rows come in pairs of the same physics (symbolic, then the \
+         multibody counterpart); each pair adds physics to the one above it.\n"
     );
     let _ = writeln!(
         o,
@@ -83,12 +84,13 @@ pub fn family_markdown(rows: &[FamilyRow], speed_mps: f64, yaw_rate_radps: f64) 
 }
 
 /// The steps of the family: (row, the row that adds one piece of physics to it).
-pub const STEPS: [(&str, &str); 5] = [
+pub const STEPS: [(&str, &str); 6] = [
     ("symbolic", "multibody_equivalent"),
-    ("symbolic", "symbolic_toroidal"),
-    ("symbolic_toroidal", "multibody_torus_equivalent"),
+    ("symbolic", "symbolic_toroidal_static"),
+    ("symbolic_toroidal_static", "multibody_torus_equivalent"),
     ("multibody_equivalent", "multibody_torus_equivalent"),
-    ("multibody_torus_equivalent", "multibody"),
+    ("symbolic_toroidal_static", "symbolic_toroidal"),
+    ("symbolic_toroidal", "multibody"),
 ];
 
 fn find<'a>(rows: &'a [FamilyRow], model: &str) -> Option<&'a FamilyRow> {

@@ -50,9 +50,10 @@ pub const MULTIBODY: &str = "multibody";
 pub const MULTIBODY_EQUIVALENT: &str = "multibody_equivalent";
 /// The models [`run_model`] can run, in report order.
 pub const MODELS: &[&str] = &[SYMBOLIC, SYMBOLIC_TOROIDAL, MULTIBODY_EQUIVALENT, MULTIBODY];
-/// Name of the Lagrangian model with toroidal tires and the exact front
-/// contact ([`toroidal_options`]): the simple model with the richer machine's
-/// tire width, the one compared with the full machine.
+/// Name of the Lagrangian model with toroidal tires, the exact front contact
+/// and the quasi-static load transfer ([`toroidal_options`]): the simple
+/// model with the richer machine's tire width, the one compared with the
+/// full machine.
 pub const SYMBOLIC_TOROIDAL: &str = "symbolic_toroidal";
 /// The model the others are compared against.
 pub const REFERENCE_MODEL: &str = MULTIBODY;
@@ -221,15 +222,7 @@ pub fn workbench_symbolic_options() -> Options {
     Options::default()
 }
 
-/// The suite's symbolic options with toroidal tires and the exact front
-/// contact: the `symbolic_toroidal` model.
-pub fn toroidal_options(thin: Options) -> Options {
-    Options {
-        tire_shape: symbolic::TireShape::Toroidal,
-        front_contact: symbolic::FrontContact::Exact,
-        ..thin
-    }
-}
+pub use crate::steady_family::toroidal_options;
 
 /// The symbolic options of a symbolic model name; `None` for other models.
 pub fn symbolic_options_of(model: &str, thin: Options) -> Option<Options> {
@@ -767,12 +760,7 @@ impl Suite {
         let steady_family = self.steady_family();
         let thin = self.config.symbolic_options;
         let family_modes = steady_family.as_ref().map_or_else(Vec::new, |f| {
-            crate::family_modes::family_modes(
-                &self.vehicle,
-                thin,
-                toroidal_options(thin),
-                f.speed_mps,
-            )
+            crate::family_modes::family_modes(&self.vehicle, thin, f.speed_mps)
         });
         let mut errors = Vec::new();
         let manoeuvres = self
@@ -828,7 +816,7 @@ impl Suite {
         let m = entry.manoeuvre();
         let (speed_mps, yaw_rate_radps) = crate::steady_family::operating_point(m)?;
         let thin = self.config.symbolic_options;
-        let rows = crate::steady_family::table(&self.vehicle, m, thin, toroidal_options(thin))?;
+        let rows = crate::steady_family::table(&self.vehicle, m, thin)?;
         Some(SteadyFamily {
             speed_mps,
             yaw_rate_radps,

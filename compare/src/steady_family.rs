@@ -28,7 +28,10 @@ pub const FAMILY_WINDOW_S: f64 = 20.0;
 pub enum Member {
     /// The paper's model: thin discs.
     SymbolicThin,
-    /// The Lagrangian model with toroidal tires and the exact front contact.
+    /// The Lagrangian model with toroidal tires and the exact front contact,
+    /// constant static loads in the tire law.
+    SymbolicToroidalStatic,
+    /// The same with the quasi-static load transfer in the tire law.
     SymbolicToroidal,
     /// The multibody's equivalence configuration (thin, stiff tires).
     MultibodyEquivalent,
@@ -39,19 +42,43 @@ pub enum Member {
 }
 
 /// The family in table order.
-pub const MEMBERS: [Member; 5] = [
+pub const MEMBERS: [Member; 6] = [
     Member::SymbolicThin,
-    Member::SymbolicToroidal,
     Member::MultibodyEquivalent,
+    Member::SymbolicToroidalStatic,
     Member::MultibodyTorusEquivalent,
+    Member::SymbolicToroidal,
     Member::Multibody,
 ];
+
+/// The suite's symbolic options with toroidal tires and the exact front
+/// contact (pitch), loads as in `thin`: the counterpart of
+/// `multibody::Config::equivalent_torus`.
+pub fn toroidal_static_options(thin: Options) -> Options {
+    Options {
+        tire_shape: symbolic::TireShape::Toroidal,
+        front_contact: symbolic::FrontContact::Exact,
+        ..thin
+    }
+}
+
+/// [`toroidal_static_options`] with the quasi-static load transfer in the
+/// tire law (`LoadModel::QuasiStaticTransfer`): the simple model with the
+/// richer machine's tire width and load transfer, the one the suite
+/// compares with the full machine (`symbolic_toroidal`).
+pub fn toroidal_options(thin: Options) -> Options {
+    Options {
+        loads: symbolic::LoadModel::QuasiStaticTransfer,
+        ..toroidal_static_options(thin)
+    }
+}
 
 impl Member {
     /// The model's name in reports.
     pub fn name(self) -> &'static str {
         match self {
             Member::SymbolicThin => "symbolic",
+            Member::SymbolicToroidalStatic => "symbolic_toroidal_static",
             Member::SymbolicToroidal => "symbolic_toroidal",
             Member::MultibodyEquivalent => "multibody_equivalent",
             Member::MultibodyTorusEquivalent => "multibody_torus_equivalent",
@@ -63,10 +90,15 @@ impl Member {
     pub fn physics(self) -> &'static str {
         match self {
             Member::SymbolicThin => "thin discs, 7 DOF (the paper's model)",
-            Member::SymbolicToroidal => "toroidal tires, exact front contact (pitch), 7 DOF",
+            Member::SymbolicToroidalStatic => {
+                "toroidal tires, exact front contact (pitch), static loads, 7 DOF"
+            }
+            Member::SymbolicToroidal => {
+                "toroidal tires, exact front contact, quasi-static load transfer, 7 DOF"
+            }
             Member::MultibodyEquivalent => "thin stiff tires, suspension locked, paper's law",
             Member::MultibodyTorusEquivalent => {
-                "toroidal stiff tires, suspension locked, paper's law"
+                "toroidal stiff tires, suspension locked, paper's law, drag at its centre of pressure"
             }
             Member::Multibody => "toroidal tires, suspensions, PAC-MC, relaxation, dynamic loads",
         }
@@ -219,15 +251,10 @@ fn multibody_row(vehicle: &Vehicle, member: Member, manoeuvre: &Manoeuvre) -> Fa
 
 /// The family table for `vehicle` at the operating point of the closed-loop
 /// steady-turn manoeuvre `steady_turn` (its speed and final yaw-rate
-/// targets); `thin` and `toroidal` are the options of the two symbolic rows.
-/// Rows in [`MEMBERS`] order, computed in parallel; `None` if the manoeuvre
-/// has no speed or yaw-rate loop.
-pub fn table(
-    vehicle: &Vehicle,
-    steady_turn: &Manoeuvre,
-    thin: Options,
-    toroidal: Options,
-) -> Option<Vec<FamilyRow>> {
+/// targets); `thin` are the suite's options of the paper's model, from which
+/// the toroidal rows are derived. Rows in [`MEMBERS`] order, computed in
+/// parallel; `None` if the manoeuvre has no speed or yaw-rate loop.
+pub fn table(vehicle: &Vehicle, steady_turn: &Manoeuvre, thin: Options) -> Option<Vec<FamilyRow>> {
     use rayon::prelude::*;
     let point = operating_point(steady_turn)?;
     Some(
@@ -235,7 +262,12 @@ pub fn table(
             .par_iter()
             .map(|&member| match member {
                 Member::SymbolicThin => symbolic_row(vehicle, member, thin, point),
-                Member::SymbolicToroidal => symbolic_row(vehicle, member, toroidal, point),
+                Member::SymbolicToroidalStatic => {
+                    symbolic_row(vehicle, member, toroidal_static_options(thin), point)
+                }
+                Member::SymbolicToroidal => {
+                    symbolic_row(vehicle, member, toroidal_options(thin), point)
+                }
                 _ => multibody_row(vehicle, member, steady_turn),
             })
             .collect(),

@@ -145,14 +145,21 @@ impl Config {
     pub fn equivalent() -> Self {
         Self {
             thin_tires: true,
+            drag_at_ground: true,
             ..Self::equivalent_torus()
         }
     }
 
     /// [`Config::equivalent`] with the vehicle file's toroidal crown radii
-    /// kept in the contact geometry: the machine a toroidal-tire symbolic
-    /// model is to be compared with (suspension locked, the paper's law,
-    /// stiff radial tires, constant loads, no relaxation).
+    /// kept in the contact geometry: the machine the toroidal-tire symbolic
+    /// model with the exact front contact is compared with (suspension
+    /// locked, the paper's law, stiff radial tires, constant loads in the
+    /// tire law, no relaxation). The drag acts at its centre of pressure: the
+    /// symbolic model's exact front contact carries the drag's pitch moment
+    /// as a shift of the road's reactions (≈ 54 N off the front at 15 m/s),
+    /// which moves the steering torque a lean needs; the thin model, with
+    /// no pitch constraint, does not, hence `drag_at_ground` in
+    /// [`Config::equivalent`].
     pub fn equivalent_torus() -> Self {
         Self {
             equivalent: true,
@@ -160,7 +167,7 @@ impl Config {
             relaxation: false,
             tire_law: TireLaw::Paper,
             tire_loads: TireLoads::Static,
-            drag_at_ground: true,
+            drag_at_ground: false,
             ..Self::default()
         }
     }
