@@ -91,10 +91,7 @@ pub fn solve(m: &Model, phi: f64, delta: f64) -> Result<f64, PitchError> {
 /// μ and its partials in the scalar of φ, δ; NaN (caught downstream as a
 /// non-finite state) when [`solve`] fails.
 pub fn pitch<S: Scalar>(m: &Model, phi: S, delta: S) -> Pitch<S> {
-    let mu0 = match solve(m, phi.re(), delta.re()) {
-        Ok(mu) => mu,
-        Err(_) => f64::NAN,
-    };
+    let mu0 = solve(m, phi.re(), delta.re()).unwrap_or(f64::NAN);
     let (pd, dd) = (Dual::from_re(phi), Dual::from_re(delta));
     let mut mu = S::from(mu0);
     for _ in 0..REFINE_STEPS {

@@ -233,6 +233,9 @@ fn mass_matrix_and_lagrange_terms_equal_finite_differences_of_t() {
     }
 }
 
+/// A point of the pose.
+type PointOf = fn(&Pose<f64>) -> V3<f64>;
+
 /// Inertial components of a Σ1 vector at yaw ψ.
 fn to_inertial(psi: f64, v: V3<f64>) -> V3<f64> {
     let (s, c) = psi.sin_cos();
@@ -266,7 +269,7 @@ fn velocities_are_the_time_derivatives_of_the_positions() {
                 let w = to_inertial(q[2], x);
                 [w[0] + q[0], w[1] + q[1], w[2]]
             };
-            let points: [(&str, fn(&Pose<f64>) -> V3<f64>, V3<f64>); 7] = [
+            let points: [(&str, PointOf, V3<f64>); 7] = [
                 ("Gr", |p| p.gr, r.v_gr),
                 ("Gf", |p| p.gf, r.v_gf),
                 ("P", |p| p.p, r.v_p),
