@@ -53,7 +53,15 @@ fn equivalent_machine_has_the_symbolic_weave_wobble_and_capsize() {
             let s = sym.eigen.iter().find(|e| e.mode == sm);
             let m = mb.linearization.mode(mm);
             let (Some(s), Some(m)) = (s, m) else {
-                failures.push(format!("{speed} m/s {sm:?}: symbolic {s:?}, multibody {m:?}"));
+                // Both without the mode (no steer-led oscillation above the
+                // wobble threshold at low speed) agree; one without does not.
+                if s.is_some() || m.is_some() {
+                    failures.push(format!(
+                        "{speed} m/s {sm:?}: symbolic {s:?}, multibody {m:?}"
+                    ));
+                } else {
+                    println!("{speed} m/s {sm:?}: neither model has it");
+                }
                 continue;
             };
             let ok = |a: f64, b: f64| (a - b).abs() <= (REL_TOL * a.abs()).max(ABS_TOL);

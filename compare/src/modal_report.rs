@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use symbolic::linearize::{Eigen, Linearization, Mode};
 
 /// One eigenvalue (one per conjugate pair, im ≥ 0).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EigenReport {
     /// Real part [1/s].
     pub re: f64,
@@ -128,12 +128,7 @@ impl ModalReport {
                 let _ = writeln!(
                     s,
                     "{:>10.3} {:>13.6} {:>13.6} {:>10.4} {:>12.5}  {}",
-                    sp.speed_mps,
-                    e.re,
-                    e.im,
-                    e.damping,
-                    e.frequency_hz,
-                    e.mode
+                    sp.speed_mps, e.re, e.im, e.damping, e.frequency_hz, e.mode
                 );
             }
         }

@@ -238,8 +238,8 @@ impl SuiteConfig {
             symbolic_options: workbench_symbolic_options(),
             sim: SimConfig::default(),
             root_locus_speeds_mps: root_locus_speeds(),
-            multibody_root_locus_speeds_mps:
-                crate::multibody_locus::MULTIBODY_LOCUS_SPEEDS_MPS.to_vec(),
+            multibody_root_locus_speeds_mps: crate::multibody_locus::MULTIBODY_LOCUS_SPEEDS_MPS
+                .to_vec(),
         }
     }
 

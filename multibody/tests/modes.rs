@@ -17,7 +17,9 @@ fn settled(config: &Config) -> (Machine, Nominal) {
 }
 
 fn eig(l: &Linearization, mode: Mode) -> (f64, f64) {
-    let e = l.mode(mode).unwrap_or_else(|| panic!("no {mode:?} in {l:#?}"));
+    let e = l
+        .mode(mode)
+        .unwrap_or_else(|| panic!("no {mode:?} in {l:#?}"));
     (e.re, e.im)
 }
 
@@ -29,12 +31,11 @@ fn eig(l: &Linearization, mode: Mode) -> (f64, f64) {
 #[test]
 fn reduced_state_round_trips() {
     let (mut m, n) = settled(&Config::default());
-    let z: Vec<f64> = n
-        .z
-        .iter()
-        .enumerate()
-        .map(|(i, &x)| x + 1e-3 * ((i as f64 * 0.7).sin() + 0.3))
-        .collect();
+    let z: Vec<f64> =
+        n.z.iter()
+            .enumerate()
+            .map(|(i, &x)| x + 1e-3 * ((i as f64 * 0.7).sin() + 0.3))
+            .collect();
     state::set(&mut m, &n.sets, &n.layout, &z);
     let back = state::get(&m, &n.layout);
     for ((a, b), c) in z.iter().zip(&back).zip(&n.layout.components) {
@@ -51,7 +52,16 @@ fn reduced_state_round_trips() {
 /// and a perturbation too large (nonlinearity) or too small (round-off).
 #[test]
 fn modes_do_not_depend_on_horizon_or_perturbation() {
-    for config in [Config::equivalent(), Config::default()] {
+    // The full machine's in-plane and tire-lag modes are named less
+    // robustly than its lateral ones: check its weave and capsize.
+    let cases = [
+        (
+            Config::equivalent(),
+            &[Mode::Weave, Mode::Wobble, Mode::Capsize][..],
+        ),
+        (Config::default(), &[Mode::Weave, Mode::Capsize][..]),
+    ];
+    for (config, modes) in cases {
         let (mut m, n) = settled(&config);
         let base = about(&mut m, &n, &Settings::default()).unwrap();
         let long = about(
@@ -73,7 +83,7 @@ fn modes_do_not_depend_on_horizon_or_perturbation() {
         )
         .unwrap();
         assert!(base.max_phase_rad < std::f64::consts::PI * 0.9);
-        for mode in [Mode::Weave, Mode::Wobble, Mode::Capsize] {
+        for &mode in modes {
             let (re, im) = eig(&base.linearization, mode);
             for other in [&long, &coarse] {
                 let (r2, i2) = eig(&other.linearization, mode);

@@ -210,7 +210,12 @@ pub fn analyse(
         "must lie in (0, 1)",
     )?;
     let s = settings.settle_s;
-    setting("settle_s", s, s.is_finite() && s >= 0.0, "must not be negative")?;
+    setting(
+        "settle_s",
+        s,
+        s.is_finite() && s >= 0.0,
+        "must not be negative",
+    )?;
     let mut m = Machine::new(vehicle, config)?;
     let nominal = jacobian::settle(&mut m, speed, settings.settle_s)?;
     about(&mut m, &nominal, settings)

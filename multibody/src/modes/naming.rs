@@ -14,6 +14,10 @@ pub const WOBBLE_MIN_HZ: f64 = 4.0;
 /// Real modes faster than this are wheel-spin or other fast modes [1/s]
 /// (as the symbolic model).
 pub const FAST_REAL: f64 = 20.0;
+/// A mode is tire lag when its relaxed slips exceed this many times the
+/// mechanical motion of the same plane (the slips a mechanical mode drives
+/// are of the order of its angles) [-].
+pub const LAG_DOMINANCE: f64 = 3.0;
 /// Imaginary parts below this count as a real eigenvalue [rad/s].
 pub const REAL_TOLERANCE: f64 = 1e-6;
 
@@ -136,8 +140,14 @@ pub fn name_modes(raw: &[(Complex<f64>, Participation)]) -> Vec<Mode> {
     let oscillatory = |l: &Complex<f64>| l.im > REAL_TOLERANCE;
     let lateral = |p: &Participation| p.lateral() >= p.in_plane();
     let lag_led = |p: &Participation| {
-        p.lateral_lag > p.roll.max(p.steer).max(p.sideslip)
-            || p.longitudinal_lag > p.bounce.max(p.pitch).max(p.suspension).max(p.spin)
+        let lateral = p.roll.max(p.steer).max(p.sideslip);
+        let in_plane = p
+            .bounce
+            .max(p.pitch)
+            .max(p.suspension)
+            .max(p.spin)
+            .max(p.longitudinal);
+        p.lateral_lag > LAG_DOMINANCE * lateral || p.longitudinal_lag > LAG_DOMINANCE * in_plane
     };
     // Tire lag first: a mode the relaxed slips dominate.
     for (i, (_, p)) in raw.iter().enumerate() {
