@@ -148,12 +148,7 @@ impl ModalReport {
                 let _ = writeln!(
                     s,
                     "{:>10.3} {:>13.6} {:>13.6} {:>10.4} {:>12.5}  {}",
-                    sp.speed_mps,
-                    e.re,
-                    e.im,
-                    e.damping,
-                    e.frequency_hz,
-                    e.mode
+                    sp.speed_mps, e.re, e.im, e.damping, e.frequency_hz, e.mode
                 );
             }
         }
