@@ -78,7 +78,7 @@ fn fit(r: &run::RunResult) -> (Option<f64>, f64, f64) {
         if s.t_s < FIT_T0_S {
             continue;
         }
-        if s.t_s > FIT_T1_S || phi > FIT_MAX_ROLL_RAD || phi < FIT_MIN_ROLL_RAD {
+        if s.t_s > FIT_T1_S || !(FIT_MIN_ROLL_RAD..=FIT_MAX_ROLL_RAD).contains(&phi) {
             break;
         }
         pts.push((s.t_s, phi.ln()));
