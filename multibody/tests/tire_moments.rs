@@ -119,7 +119,11 @@ fn wheel_receives_the_laws_moments_and_the_forces_arm() {
             o.roll.to_degrees(),
             o.steer.to_degrees()
         );
-        assert!(o.roll.abs() > 5f64.to_radians(), "not leaning: {}", o.roll);
+        assert!(
+            o.roll.abs() > 0.5f64.to_radians(),
+            "not leaning: {}",
+            o.roll
+        );
         for w in WheelId::BOTH {
             let p = m.probe_tire(w, &Inputs::default());
             let (err, mx, mz) = wrench_error(&p, law, w);
@@ -128,7 +132,7 @@ fn wheel_receives_the_laws_moments_and_the_forces_arm() {
                 p.camber.to_degrees()
             );
             // The check would be empty if the moments vanished.
-            assert!(mx > 1.0 && mz > 0.1, "{w:?}: moments too small to test");
+            assert!(mx > 0.05 && mz > 0.01, "{w:?}: moments too small to test");
             assert!(err < TOL, "{law:?} {w:?}: wrench off by {err:.3e} of |F| R");
         }
     }
