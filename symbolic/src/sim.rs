@@ -11,6 +11,19 @@
 //! instant is still a step boundary, so the hold stays exact.
 //! [`Stepping::RestartEachInterval`] is the former path (fresh derivative and
 //! fresh observation every interval), kept to measure against.
+//!
+//! Choice and numbers: with inputs that change at every tick (the rider's PI
+//! does), every tick is a discontinuity of q̈, so an exact hold needs a step
+//! boundary at every tick; Dormand–Prince then costs 6 evaluations per tick
+//! instead of 9 before (7 in the integrator, 1 for the tire-slip check, 1 for
+//! the run loop's observation). At ≈ 3 µs per evaluation that is ≈ 0.54 s
+//! for 30 s at 1 kHz (≈ 55× real time) and the 1,000× target is out of reach
+//! without changing the hold's meaning or a cheaper right-hand side (issue
+//! 10, item 1); at 100 Hz the natural step (≈ 6 ms) rarely spans a tick, so
+//! the run approaches the cost of one uninterrupted integration. Fixed-step
+//! RK4 aligned to the tick (3 new evaluations with the carried derivative)
+//! would still be ≈ 110× at 1 kHz (estimate, not measured) and gives up the
+//! error control. Criterion: `cargo bench -p symbolic --bench rhs`.
 
 use serde::{Deserialize, Serialize};
 
