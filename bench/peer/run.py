@@ -150,8 +150,12 @@ def main():
     # The 30 s run from the same start as ours (see peer_rhs.rs), inputs held.
     start = np.zeros(14)
     start[7], start[3], start[11] = 15.0, 0.05, 0.3
-    geo_r = 0.3048
-    start[12] = start[13] = -15.0 / geo_r
+    import tomllib
+
+    with open(args.vehicle, "rb") as fh:
+        geo = tomllib.load(fh)["geometry"]
+    start[12] = -start[7] / float(geo["rear_radius"])
+    start[13] = -start[7] / float(geo["front_radius"])
     run = ours(args.vehicle, start, np.zeros(3))
     best_run, sol = float("inf"), None
     for _ in range(3):
