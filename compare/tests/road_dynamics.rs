@@ -32,19 +32,17 @@ fn mean_drive_torque(r: &RunResult, from: f64) -> f64 {
 /// Reference: statics on an incline. At steady speed the drive must add the
 /// weight's component along the road, m g sin θ (θ = atan of the 2 % rise),
 /// shared as X_r + X_f with τ_i = ρ_i X_i, τwf = ξ τ, τwr = (1 − ξ) τ, so
-/// Δτ = m g sin θ / ((1 − ξ)/ρr + ξ/ρf); ρ_i = R_i − Z_i/k_i is the loaded
-/// lever of the toroidal tire (static load over radial stiffness). The same
-/// manoeuvre without its `[road]` is the flat baseline (drag and tire losses
-/// cancel). Catches a height field that never reaches the plant (Δτ = 0),
-/// a road normal or gravity direction wrong on the slope, and the unloaded
-/// radius used as the lever (≈ 2.7 % off, outside the 1 % tolerance).
-///
-/// Measured (C2): Δτ = 14.828 N m against 14.434 N m with the loaded lever
-/// (+2.73 %), i.e. m g sin θ × the UNLOADED radius to −0.04 %: the machine's
-/// drive torque acts through R, not R − Z/k. Ignored until the lead decides
-/// which lever is right (the tire model or this reference).
+/// Δτ = m g sin θ / ((1 − ξ)/Rr + ξ/Rf): the machine applies its tire
+/// forces at the undeformed tire's lowest point P, at the unloaded radius R
+/// from the axle (`multibody::contact`: the rigid-ring refinement ≈ R − δ/3
+/// is not modelled), so R is the lever. The same manoeuvre without its
+/// `[road]` is the flat baseline (drag and tire losses cancel). Catches a
+/// height field that never reaches the plant (Δτ = 0), a road normal or
+/// gravity direction wrong on the slope (the weight's component would be
+/// lost or doubled), and forces applied at the deflected contact instead of
+/// P (the lever R − Z/k is 2.7 % shorter, outside the 1 % tolerance).
+/// Measured: Δτ = 14.828 N m, −0.04 % from the reference.
 #[test]
-#[ignore = "multibody lever is the unloaded radius (+2.73 % vs R - Z/k); see doc comment"]
 fn the_speed_loop_adds_the_slope_s_weight_component() {
     let v = vehicle();
     let slope = Manoeuvre::from_file(fixture("manoeuvres/slope_cruise.toml")).unwrap();
@@ -61,10 +59,7 @@ fn the_speed_loop_adds_the_slope_s_weight_component() {
     let rise = (g.heights[n - 1][0] - g.heights[n - 2][0]) / g.dx;
     let theta = rise.atan();
 
-    let spec = v.multibody.as_ref().unwrap();
-    let loads = v.static_loads();
-    let rho_r = v.geometry.rear_radius - loads.rear / spec.tires.rear.radial_stiffness;
-    let rho_f = v.geometry.front_radius - loads.front / spec.tires.front.radial_stiffness;
+    let (rho_r, rho_f) = (v.geometry.rear_radius, v.geometry.front_radius);
     let xi = v.drive.front_split;
     let weight_along = v.total_mass() * v.gravity * theta.sin();
     let want = weight_along / ((1.0 - xi) / rho_r + xi / rho_f);
@@ -73,7 +68,7 @@ fn the_speed_loop_adds_the_slope_s_weight_component() {
     let got = mean_drive_torque(&on_slope, from) - mean_drive_torque(&on_flat, from);
     let err = (got - want) / want;
     println!(
-        "slope {theta:.5} rad: Δτ {got:.4} N m vs m g sinθ ρ {want:.4} N m ({:+.3} %)",
+        "slope {theta:.5} rad: Δτ {got:.4} N m vs m g sinθ R {want:.4} N m ({:+.3} %)",
         100.0 * err
     );
     assert!(err.abs() < 0.01, "Δτ {got} vs {want}");
