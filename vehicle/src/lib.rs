@@ -13,6 +13,7 @@ pub mod error;
 pub mod inertia;
 pub mod multibody_spec;
 pub mod pacmc;
+pub mod ranges;
 pub mod scalar;
 pub mod spec;
 pub mod tire;
@@ -20,5 +21,6 @@ mod validate;
 
 pub use error::VehicleError;
 pub use inertia::Inertia;
+pub use ranges::{Range, fmt_value};
 pub use scalar::Scalar;
 pub use spec::*;

@@ -15,6 +15,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::pacmc::CombinedSlip;
+use crate::ranges::{self as r, fmt_value};
 use crate::validate::Checker;
 use crate::{Axle, Inertia, Vehicle, VehicleError};
 
@@ -116,29 +117,32 @@ trait MultibodyRules {
 
 impl MultibodyRules for Checker<'_> {
     fn combined(&self, field: &str, c: &CombinedSlip) -> Result<(), VehicleError> {
-        self.non_negative(&format!("{field}.rbx1"), c.rbx1)?;
-        self.non_negative(&format!("{field}.rbx2"), c.rbx2)?;
-        self.non_negative(&format!("{field}.rby1"), c.rby1)?;
-        self.non_negative(&format!("{field}.rby2"), c.rby2)?;
+        let f = |name: &str| format!("{field}.{name}");
+        for (name, v) in [
+            ("rbx1", c.rbx1),
+            ("rbx2", c.rbx2),
+            ("rby1", c.rby1),
+            ("rby2", c.rby2),
+        ] {
+            self.within(&f(name), v, &r::COMBINED_STIFFNESS)?;
+        }
         for (name, v) in [("rcx1", c.rcx1), ("rcy1", c.rcy1)] {
-            self.finite(&format!("{field}.{name}"), v)?;
+            self.finite(&f(name), v)?;
             if !(v > 0.0 && v <= 1.0) {
                 return Err(self.fail(
-                    &format!("{field}.{name}"),
+                    &f(name),
                     v,
                     "weighting shape factor must lie in (0, 1] so the weight stays in (0, 1]",
                 ));
             }
+            self.within(&f(name), v, &r::COMBINED_SHAPE)?;
         }
         for (name, v) in [("rex1", c.rex1), ("rey1", c.rey1)] {
-            self.finite(&format!("{field}.{name}"), v)?;
+            self.finite(&f(name), v)?;
             if v > 1.0 {
-                return Err(self.fail(
-                    &format!("{field}.{name}"),
-                    v,
-                    "weighting curvature must be <= 1",
-                ));
+                return Err(self.fail(&f(name), v, "weighting curvature must be <= 1"));
             }
+            self.within(&f(name), v, &r::COMBINED_CURVATURE)?;
         }
         Ok(())
     }
@@ -146,36 +150,48 @@ impl MultibodyRules for Checker<'_> {
 
 /// Check the `[multibody]` section against its own rules and the vehicle it
 /// splits; the first violation is returned, naming the file, field, value
-/// and rule.
+/// and rule. Every field lies in its documented range ([`crate::ranges`]).
 pub fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
     let k = Checker::new(file, "multibody.");
-    let r = &m.rider;
-    k.positive("rider.mass", r.mass)?;
-    k.finite("rider.ahead_of_a", r.ahead_of_a)?;
-    k.positive("rider.height", r.height)?;
-    k.inertia("rider.inertia", &r.inertia)?;
+    let rd = &m.rider;
+    k.within("rider.mass", rd.mass, &r::RIDER_MASS)?;
+    k.within("rider.ahead_of_a", rd.ahead_of_a, &r::PART_POSITION)?;
+    k.within("rider.height", rd.height, &r::PART_HEIGHT)?;
+    k.inertia(
+        "rider.inertia",
+        &rd.inertia,
+        &r::RIDER_INERTIA,
+        &r::PART_PRODUCT,
+    )?;
 
     let s = &m.swingarm;
-    k.positive("swingarm.mass", s.mass)?;
-    k.positive("swingarm.length", s.length)?;
-    k.positive("swingarm.pivot_height", s.pivot_height)?;
-    k.range(
+    k.within("swingarm.mass", s.mass, &r::PART_MASS)?;
+    k.within("swingarm.length", s.length, &r::SWINGARM_LENGTH)?;
+    k.within("swingarm.pivot_height", s.pivot_height, &r::PART_HEIGHT)?;
+    k.within(
         "swingarm.mass_centre_fraction",
         s.mass_centre_fraction,
-        0.0,
-        1.0,
+        &r::FRACTION,
     )?;
-    k.inertia("swingarm.inertia", &s.inertia)?;
-    k.positive("swingarm.stiffness", s.stiffness)?;
-    k.non_negative("swingarm.damping", s.damping)?;
-    k.non_negative("swingarm.preload", s.preload)?;
-    k.positive("swingarm.travel", s.travel)?;
+    k.inertia(
+        "swingarm.inertia",
+        &s.inertia,
+        &r::PART_INERTIA,
+        &r::PART_PRODUCT,
+    )?;
+    k.within("swingarm.stiffness", s.stiffness, &r::STIFFNESS)?;
+    k.within("swingarm.damping", s.damping, &r::DAMPING)?;
+    k.within("swingarm.preload", s.preload, &r::PRELOAD)?;
+    k.within("swingarm.travel", s.travel, &r::TRAVEL)?;
     let rise = (s.pivot_height - v.geometry.rear_radius).abs();
     if rise >= s.length {
         return Err(k.fail(
             "swingarm.length",
             s.length,
-            &format!("must exceed the height difference {rise} m between pivot and rear axle"),
+            &format!(
+                "must exceed the height difference {} m between pivot and rear axle",
+                fmt_value(rise)
+            ),
         ));
     }
     let pivot_ahead = (s.length * s.length - rise * rise).sqrt();
@@ -188,24 +204,31 @@ pub fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<(), Vehic
     }
 
     let f = &m.fork;
-    k.positive("fork.slider_mass", f.slider_mass)?;
-    k.finite(
+    k.within("fork.slider_mass", f.slider_mass, &r::PART_MASS)?;
+    k.within(
         "fork.slider_mass_centre_above_axle",
         f.slider_mass_centre_above_axle,
+        &r::PART_POSITION,
     )?;
-    k.inertia("fork.slider_inertia", &f.slider_inertia)?;
-    k.positive("fork.stiffness", f.stiffness)?;
-    k.non_negative("fork.damping", f.damping)?;
-    k.non_negative("fork.preload", f.preload)?;
-    k.positive("fork.travel", f.travel)?;
+    k.inertia(
+        "fork.slider_inertia",
+        &f.slider_inertia,
+        &r::PART_INERTIA,
+        &r::PART_PRODUCT,
+    )?;
+    k.within("fork.stiffness", f.stiffness, &r::STIFFNESS)?;
+    k.within("fork.damping", f.damping, &r::DAMPING)?;
+    k.within("fork.preload", f.preload, &r::PRELOAD)?;
+    k.within("fork.travel", f.travel, &r::TRAVEL)?;
 
-    let rear_rest = v.rear_frame.mass - v.wheels.rear.mass - r.mass - s.mass;
+    let rear_rest = v.rear_frame.mass - v.wheels.rear.mass - rd.mass - s.mass;
     if rear_rest <= 0.0 {
         return Err(k.fail(
             "rider.mass",
-            r.mass,
+            rd.mass,
             &format!(
-                "rider + swingarm + rear wheel must weigh less than the rear frame (main frame mass left: {rear_rest} kg)"
+                "rider + swingarm + rear wheel must weigh less than the rear frame (main frame mass left: {} kg)",
+                fmt_value(rear_rest)
             ),
         ));
     }
@@ -215,26 +238,27 @@ pub fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<(), Vehic
             "fork.slider_mass",
             f.slider_mass,
             &format!(
-                "sliders + front wheel must weigh less than the front frame (steering head mass left: {front_rest} kg)"
+                "sliders + front wheel must weigh less than the front frame (steering head mass left: {} kg)",
+                fmt_value(front_rest)
             ),
         ));
     }
 
     for (name, t) in [("rear", &m.tires.rear), ("front", &m.tires.front)] {
-        k.positive(
-            &format!("tires.{name}.radial_stiffness"),
-            t.radial_stiffness,
-        )?;
-        k.non_negative(&format!("tires.{name}.radial_damping"), t.radial_damping)?;
-        k.positive(
-            &format!("tires.{name}.relaxation_length_longitudinal"),
+        let n = |x: &str| format!("tires.{name}.{x}");
+        k.within(&n("radial_stiffness"), t.radial_stiffness, &r::STIFFNESS)?;
+        k.within(&n("radial_damping"), t.radial_damping, &r::DAMPING)?;
+        k.within(
+            &n("relaxation_length_longitudinal"),
             t.relaxation_length_longitudinal,
+            &r::RELAXATION_LENGTH,
         )?;
-        k.positive(
-            &format!("tires.{name}.relaxation_length_lateral"),
+        k.within(
+            &n("relaxation_length_lateral"),
             t.relaxation_length_lateral,
+            &r::RELAXATION_LENGTH,
         )?;
-        k.combined(&format!("tires.{name}.combined"), &t.combined)?;
+        k.combined(&n("combined"), &t.combined)?;
     }
     Ok(())
 }
@@ -267,7 +291,7 @@ mod tests {
         assert!(msg.contains("bad.toml"), "{msg}");
         assert!(msg.contains("multibody.fork.stiffness"), "{msg}");
         assert!(msg.contains("-5"), "{msg}");
-        assert!(msg.contains("must be positive"), "{msg}");
+        assert!(msg.contains("must lie in [100, 1e8] N/m"), "{msg}");
 
         let text = fixture().replace("rcx1 = 1.0", "rcx1 = 1.5");
         let msg = Vehicle::from_toml_str(&text, Path::new("bad.toml"))

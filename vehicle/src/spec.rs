@@ -230,9 +230,20 @@ impl Vehicle {
 
     /// Parse and validate TOML text; `file` names the source in errors.
     pub fn from_toml_str(text: &str, file: &Path) -> Result<Self, VehicleError> {
-        let v: Vehicle = toml::from_str(text).map_err(|e| VehicleError::Parse {
-            file: file.to_path_buf(),
-            message: e.to_string(),
+        let v: Vehicle = toml::from_str(text).map_err(|e| {
+            let site = crate::error::toml_error_site(text, &e);
+            let field = site
+                .field
+                .map_or_else(String::new, |f| format!("field `{f}`: "));
+            VehicleError::Parse {
+                file: file.to_path_buf(),
+                message: format!(
+                    "line {}, column {}: {field}{}",
+                    site.line,
+                    site.column,
+                    e.message()
+                ),
+            }
         })?;
         v.validate(file)?;
         Ok(v)

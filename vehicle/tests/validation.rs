@@ -66,14 +66,14 @@ fn rule_violations_name_field_value_and_rule() {
             "mass",
             "-3.0",
             "rear_frame.mass",
-            "must be positive",
+            "must lie in [2, 1500] kg",
         ),
         (
             "geometry",
             "rear_radius",
             "0.0",
             "geometry.rear_radius",
-            "must be positive",
+            "must lie in [0.05, 1] m",
         ),
         (
             "geometry",

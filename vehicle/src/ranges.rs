@@ -1,0 +1,363 @@
+//! The documented physical range of every vehicle-file field, and the one
+//! helper that checks a value against a range and formats numbers for users.
+//!
+//! The ranges are plausibility bounds, not tuning: wide enough for a bicycle
+//! (benchmark of Meijaard et al. 2007: 2–3 kg wheels, a 4 kg fork, an 85 kg
+//! rear frame with the rider) up to a heavy touring machine with two riders
+//! (≈ 600 kg), and for the stiff-tire limit (slip stiffness B·C·D up to
+//! [`MAX_SLIP_STIFFNESS_N`], radial and suspension stiffnesses up to 1e8 N/m),
+//! yet narrow enough that a typo of several orders of magnitude (1e30, 1e-30)
+//! is refused before a model turns it into a hang or a silent nonsense
+//! result. `docs/input-ranges.md` lists them all; a test keeps that table
+//! equal to [`vehicle_ranges`].
+
+/// A closed physical range [min, max] of one field, its unit and why.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Smallest accepted value [unit].
+    pub min: f64,
+    /// Largest accepted value [unit].
+    pub max: f64,
+    /// SI unit of the field ("-" when dimensionless).
+    pub unit: &'static str,
+    /// Why the bounds are where they are, in a few words.
+    pub why: &'static str,
+}
+
+impl Range {
+    /// A range [min, max] in `unit`, with its reason.
+    pub const fn new(min: f64, max: f64, unit: &'static str, why: &'static str) -> Self {
+        Self {
+            min,
+            max,
+            unit,
+            why,
+        }
+    }
+
+    /// "[min, max] unit", numbers as [`fmt_value`] writes them.
+    pub fn describe(&self) -> String {
+        let unit = if self.unit == "-" {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        format!("[{}, {}]{unit}", fmt_value(self.min), fmt_value(self.max))
+    }
+
+    /// `Ok` when `v` is finite and inside the range; else the rule it breaks,
+    /// naming the range and the reason (the caller adds file, field, value).
+    pub fn check(&self, v: f64) -> Result<(), String> {
+        if !v.is_finite() {
+            return Err(format!(
+                "must be a finite number in {} ({})",
+                self.describe(),
+                self.why
+            ));
+        }
+        if v < self.min || v > self.max {
+            return Err(format!(
+                "must lie in {} ({})",
+                self.describe(),
+                self.why
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Significant digits of numbers shown to users [-].
+pub const SIGNIFICANT_DIGITS: usize = 6;
+/// Below this magnitude a number is written in scientific notation [-].
+const SCIENTIFIC_BELOW: f64 = 1e-4;
+/// From this magnitude on a number is written in scientific notation [-].
+const SCIENTIFIC_FROM: f64 = 1e6;
+
+/// A number as users read it: at most [`SIGNIFICANT_DIGITS`] significant
+/// digits, trailing zeros dropped, scientific notation for very large or
+/// small magnitudes (`0.116`, `217.45`, `1e30`, `-1.23457e-30`, `NaN`, `inf`).
+pub fn fmt_value(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".to_string();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf" } else { "-inf" }.to_string();
+    }
+    if x == 0.0 {
+        return "0".to_string();
+    }
+    let mag = x.abs();
+    if !(SCIENTIFIC_BELOW..SCIENTIFIC_FROM).contains(&mag) {
+        let s = format!("{:.*e}", SIGNIFICANT_DIGITS - 1, x);
+        let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+        return format!("{}e{exp}", trim_zeros(mantissa));
+    }
+    let exponent = mag.log10().floor() as i64;
+    let decimals = (SIGNIFICANT_DIGITS as i64 - 1 - exponent).max(0) as usize;
+    trim_zeros(&format!("{x:.decimals$}")).to_string()
+}
+
+/// "1.500" → "1.5", "2.000" → "2"; text without a point is left as is.
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
+/// Largest slip stiffness B·C·D of a Magic Formula curve [N]: the stiff-tire
+/// (rolling without slip) limit a user reaches for against a benchmark;
+/// the default tires have ≈ 2e4 N.
+pub const MAX_SLIP_STIFFNESS_N: f64 = 1e8;
+
+/// Gravitational acceleration: the Moon (1.6) to beyond Jupiter (24.8).
+pub const GRAVITY: Range = Range::new(1.0, 30.0, "m/s²", "Moon to beyond Jupiter");
+/// Caster angle ε: vertical steering axis to a chopper's rake.
+pub const CASTER: Range = Range::new(
+    0.0,
+    std::f64::consts::FRAC_PI_4,
+    "rad",
+    "0° (vertical axis) to 45°",
+);
+/// Mechanical trail t.
+pub const TRAIL: Range = Range::new(1e-3, 0.4, "m", "1 mm to a long chopper trail");
+/// Longitudinal positions b, l and a.
+pub const LONGITUDINAL: Range = Range::new(0.02, 2.5, "m", "a child's bicycle to a long tourer");
+/// Height h of the rear-frame mass centre.
+pub const MASS_CENTRE_HEIGHT: Range =
+    Range::new(0.05, 2.5, "m", "a recumbent to a tall rider on a tall machine");
+/// Front-frame mass-centre offsets e and f (either sign).
+pub const FRONT_OFFSET: Range = Range::new(-1.5, 1.5, "m", "within the front frame's size");
+/// Wheel radii Rr, Rf.
+pub const WHEEL_RADIUS: Range = Range::new(0.05, 1.0, "m", "a scooter wheel to a penny-farthing");
+/// Tire crown radii ρr, ρf (also below the wheel radius).
+pub const CROWN_RADIUS: Range = Range::new(
+    1e-3,
+    0.3,
+    "m",
+    "a knife-edge bicycle tire (≥ 1 mm) to a wide car-like tire",
+);
+/// Rear frame mass Mr (main frame, rider and rear wheel).
+pub const REAR_FRAME_MASS: Range =
+    Range::new(2.0, 1500.0, "kg", "a riderless bicycle to a tourer with two riders");
+/// Front frame mass Mf (fork, handlebar and front wheel).
+pub const FRONT_FRAME_MASS: Range =
+    Range::new(0.5, 300.0, "kg", "a bicycle fork and wheel to a heavy front end");
+/// Diagonal entries of a frame inertia tensor.
+pub const FRAME_INERTIA: Range = Range::new(
+    1e-4,
+    2000.0,
+    "kg m²",
+    "a bicycle fork to a loaded tourer with riders",
+);
+/// Products of inertia of a frame tensor (either sign).
+pub const FRAME_PRODUCT: Range = Range::new(-2000.0, 2000.0, "kg m²", "as the diagonal entries");
+/// Wheel mass.
+pub const WHEEL_MASS: Range = Range::new(0.1, 100.0, "kg", "a light bicycle wheel to a car-like wheel");
+/// Wheel spin and diametral inertias (also bounded by mass × outer radius²).
+pub const WHEEL_INERTIA: Range = Range::new(
+    1e-4,
+    20.0,
+    "kg m²",
+    "a bicycle wheel (≈ 0.1) to a heavy wheel (≈ 2)",
+);
+/// Flywheel spin inertia (0: none).
+pub const FLYWHEEL_INERTIA: Range = Range::new(0.0, 10.0, "kg m²", "none to a heavy engine rotor");
+/// Flywheel gear ratio (either sign).
+pub const FLYWHEEL_RATIO: Range = Range::new(-30.0, 30.0, "-", "engine to wheel speed ratios");
+/// Steering damper K.
+pub const STEERING_DAMPER: Range =
+    Range::new(0.0, 500.0, "N m s/rad", "none to a locked-stiff damper");
+/// Air density ρ (0: no drag).
+pub const AIR_DENSITY: Range = Range::new(0.0, 2.0, "kg/m³", "vacuum to cold sea-level air");
+/// Drag area Cd·A.
+pub const DRAG_AREA: Range = Range::new(0.0, 5.0, "m²", "none to a tourer with a trailer");
+/// Centre-of-pressure position ahead of the rear contact.
+pub const CP_AHEAD: Range = Range::new(-2.0, 4.0, "m", "within a few lengths of the machine");
+/// Centre-of-pressure height.
+pub const CP_HEIGHT: Range = Range::new(0.0, 3.0, "m", "ground to above a standing rider");
+/// Front drive share ξ.
+pub const FRONT_SPLIT: Range = Range::new(0.0, 1.0, "-", "a share of the total torque");
+
+/// Tire nominal load Zo.
+pub const NOMINAL_LOAD: Range = Range::new(50.0, 50_000.0, "N", "a bicycle wheel to a heavy axle");
+/// Magic Formula stiffness factors Bx, By, Bt (B·C·D is checked separately).
+pub const MF_STIFFNESS_FACTOR: Range = Range::new(
+    0.01,
+    1e5,
+    "-",
+    "soft tire to the stiff-tire limit (B·C·D ≤ 1e8 N)",
+);
+/// Magic Formula shape factors Cx, Cy (also < 2).
+pub const MF_SHAPE: Range = Range::new(0.1, 2.0, "-", "C < 2 keeps the force's sign");
+/// Magic Formula shape factors Cφ, Ct (0: term off).
+pub const MF_SHAPE_OPTIONAL: Range = Range::new(0.0, 2.0, "-", "0 (term off) to 2");
+/// Magic Formula peaks Dx, Dy at the nominal load.
+pub const MF_PEAK: Range = Range::new(1.0, 2e5, "N", "friction up to ≈ 4 times the nominal load");
+/// Magic Formula curvatures Ex, Ey, Eφ, Et (also ≤ 1).
+pub const MF_CURVATURE: Range = Range::new(-10.0, 1.0, "-", "E > 1 folds the curve back");
+/// Camber stiffness factor Bφ.
+pub const CAMBER_FACTOR: Range = Range::new(0.0, 100.0, "1/rad", "none to a very stiff camber thrust");
+/// Overturning and aligning camber couplings qsx2, ssz3, qdz8 (either sign).
+pub const CAMBER_COUPLING: Range =
+    Range::new(-10.0, 10.0, "1/rad", "order-1 coefficients of eqs. 22–25");
+/// Lateral-force couplings qsx3, ssz2 (either sign).
+pub const FORCE_COUPLING: Range = Range::new(-10.0, 10.0, "-", "order-1 coefficients of eqs. 22–23");
+/// Pneumatic trail peak Dt.
+pub const PNEUMATIC_TRAIL: Range = Range::new(0.0, 0.3, "m", "none to a long contact patch");
+/// Slip beyond which the tire is lost.
+pub const SLIP_LIMIT: Range = Range::new(1e-3, 10.0, "-", "a small slip to full sliding");
+
+/// Rider mass.
+pub const RIDER_MASS: Range = Range::new(1.0, 400.0, "kg", "a dummy load to two heavy riders");
+/// Positions of multibody parts (either sign).
+pub const PART_POSITION: Range = Range::new(-3.0, 3.0, "m", "within the machine's size");
+/// Heights of multibody parts above the ground.
+pub const PART_HEIGHT: Range = Range::new(0.01, 3.0, "m", "above the ground, below 3 m");
+/// Rider inertia diagonal entries.
+pub const RIDER_INERTIA: Range = Range::new(1e-3, 500.0, "kg m²", "a dummy load to two riders");
+/// Products of inertia of the multibody parts (either sign).
+pub const PART_PRODUCT: Range = Range::new(-500.0, 500.0, "kg m²", "as the diagonal entries");
+/// Masses of the swingarm and the fork sliders.
+pub const PART_MASS: Range = Range::new(0.01, 200.0, "kg", "a bicycle chainstay to a shaft-drive arm");
+/// Inertia diagonal entries of the swingarm and the sliders.
+pub const PART_INERTIA: Range = Range::new(1e-6, 100.0, "kg m²", "a bicycle part to a heavy arm");
+/// Swingarm length.
+pub const SWINGARM_LENGTH: Range = Range::new(0.05, 2.0, "m", "a bicycle chainstay to a long arm");
+/// Fraction of a length (0 to 1).
+pub const FRACTION: Range = Range::new(0.0, 1.0, "-", "a share of the length");
+/// Suspension and tire radial stiffnesses.
+pub const STIFFNESS: Range =
+    Range::new(100.0, 1e8, "N/m", "a very soft spring to the rigid limit");
+/// Suspension and tire damping (0: none).
+pub const DAMPING: Range = Range::new(0.0, 1e6, "N s/m", "none to the rigid limit");
+/// Suspension preloads.
+pub const PRELOAD: Range = Range::new(0.0, 1e5, "N", "none to the whole machine's weight");
+/// Suspension travels.
+pub const TRAVEL: Range = Range::new(1e-3, 1.0, "m", "a rigid fork (1 mm) to a long-travel one");
+/// Tire relaxation lengths.
+pub const RELAXATION_LENGTH: Range = Range::new(1e-3, 5.0, "m", "a very stiff to a very soft carcass");
+/// PAC-MC combined-slip weighting stiffnesses rBx1, rBx2, rBy1, rBy2.
+pub const COMBINED_STIFFNESS: Range = Range::new(0.0, 1e4, "-", "none to a very sharp weighting");
+/// PAC-MC weighting shape factors rCx1, rCy1 (also > 0).
+pub const COMBINED_SHAPE: Range = Range::new(1e-3, 1.0, "-", "keeps the weight in (0, 1]");
+/// PAC-MC weighting curvatures rEx1, rEy1.
+pub const COMBINED_CURVATURE: Range = Range::new(-10.0, 1.0, "-", "E > 1 folds the curve back");
+
+/// Every field of the vehicle file with its range, in file order; `*`
+/// stands for `rear` and `front`. `docs/input-ranges.md` lists exactly these.
+pub fn vehicle_ranges() -> Vec<(&'static str, Range)> {
+    vec![
+        ("gravity", GRAVITY),
+        ("geometry.caster", CASTER),
+        ("geometry.trail", TRAIL),
+        ("geometry.b", LONGITUDINAL),
+        ("geometry.l", LONGITUDINAL),
+        ("geometry.h", MASS_CENTRE_HEIGHT),
+        ("geometry.a", LONGITUDINAL),
+        ("geometry.e", FRONT_OFFSET),
+        ("geometry.f", FRONT_OFFSET),
+        ("geometry.*_radius", WHEEL_RADIUS),
+        ("geometry.*_crown_radius", CROWN_RADIUS),
+        ("rear_frame.mass", REAR_FRAME_MASS),
+        ("front_frame.mass", FRONT_FRAME_MASS),
+        ("*_frame.inertia.{xx,yy,zz}", FRAME_INERTIA),
+        ("*_frame.inertia.{xy,xz,yz}", FRAME_PRODUCT),
+        ("wheels.*.mass", WHEEL_MASS),
+        ("wheels.*.spin_inertia", WHEEL_INERTIA),
+        ("wheels.*.diametral_inertia", WHEEL_INERTIA),
+        ("flywheels.*.inertia", FLYWHEEL_INERTIA),
+        ("flywheels.*.ratio", FLYWHEEL_RATIO),
+        ("steering.damper", STEERING_DAMPER),
+        ("aero.air_density", AIR_DENSITY),
+        ("aero.drag_area", DRAG_AREA),
+        ("aero.cp_ahead_of_rear_contact", CP_AHEAD),
+        ("aero.cp_height", CP_HEIGHT),
+        ("drive.front_split", FRONT_SPLIT),
+        ("tires.*.nominal_load", NOMINAL_LOAD),
+        ("tires.*.{bx,by,bt}", MF_STIFFNESS_FACTOR),
+        ("tires.*.{cx,cy}", MF_SHAPE),
+        ("tires.*.{c_phi,ct}", MF_SHAPE_OPTIONAL),
+        ("tires.*.{dx,dy}", MF_PEAK),
+        ("tires.*.{ex,ey,e_phi,et}", MF_CURVATURE),
+        ("tires.*.b_phi", CAMBER_FACTOR),
+        ("tires.*.{qsx2,ssz3,qdz8}", CAMBER_COUPLING),
+        ("tires.*.{qsx3,ssz2}", FORCE_COUPLING),
+        ("tires.*.dt", PNEUMATIC_TRAIL),
+        ("tires.*.slip_limit", SLIP_LIMIT),
+        ("multibody.rider.mass", RIDER_MASS),
+        ("multibody.rider.ahead_of_a", PART_POSITION),
+        ("multibody.rider.height", PART_HEIGHT),
+        ("multibody.rider.inertia.{xx,yy,zz}", RIDER_INERTIA),
+        ("multibody.*.inertia.{xy,xz,yz}", PART_PRODUCT),
+        ("multibody.swingarm.mass", PART_MASS),
+        ("multibody.swingarm.length", SWINGARM_LENGTH),
+        ("multibody.swingarm.pivot_height", PART_HEIGHT),
+        ("multibody.swingarm.mass_centre_fraction", FRACTION),
+        ("multibody.swingarm.inertia.{xx,yy,zz}", PART_INERTIA),
+        ("multibody.{swingarm,fork}.stiffness", STIFFNESS),
+        ("multibody.{swingarm,fork}.damping", DAMPING),
+        ("multibody.{swingarm,fork}.preload", PRELOAD),
+        ("multibody.{swingarm,fork}.travel", TRAVEL),
+        ("multibody.fork.slider_mass", PART_MASS),
+        ("multibody.fork.slider_mass_centre_above_axle", PART_POSITION),
+        ("multibody.fork.slider_inertia.{xx,yy,zz}", PART_INERTIA),
+        ("multibody.tires.*.radial_stiffness", STIFFNESS),
+        ("multibody.tires.*.radial_damping", DAMPING),
+        ("multibody.tires.*.relaxation_length_*", RELAXATION_LENGTH),
+        ("multibody.tires.*.combined.{rbx1,rbx2,rby1,rby2}", COMBINED_STIFFNESS),
+        ("multibody.tires.*.combined.{rcx1,rcy1}", COMBINED_SHAPE),
+        ("multibody.tires.*.combined.{rex1,rey1}", COMBINED_CURVATURE),
+    ]
+}
+
+/// The rows of the Markdown table of `ranges`: field, min, max, unit, why.
+pub fn markdown_rows(ranges: &[(&str, Range)]) -> Vec<String> {
+    ranges
+        .iter()
+        .map(|(f, r)| {
+            format!(
+                "| `{f}` | {} | {} | {} | {} |",
+                fmt_value(r.min),
+                fmt_value(r.max),
+                r.unit,
+                r.why
+            )
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference: the 4–6 significant digits rule of issue 9; catches a
+    /// raw `{}` print (80 digits, `9.587000000000126`) coming back.
+    #[test]
+    fn values_have_at_most_six_significant_digits() {
+        assert_eq!(fmt_value(9.587000000000126), "9.587");
+        assert_eq!(fmt_value(0.116), "0.116");
+        assert_eq!(fmt_value(217.45), "217.45");
+        assert_eq!(fmt_value(-3.0), "-3");
+        assert_eq!(fmt_value(1e30), "1e30");
+        assert_eq!(fmt_value(-1e-30), "-1e-30");
+        assert_eq!(fmt_value(1402826810222719700000000000.0), "1.40283e27");
+        assert_eq!(fmt_value(123456.7), "123457");
+        assert_eq!(fmt_value(0.000123456789), "0.000123457");
+        assert_eq!(fmt_value(f64::NAN), "NaN");
+        assert_eq!(fmt_value(f64::NEG_INFINITY), "-inf");
+        assert_eq!(fmt_value(0.0), "0");
+    }
+
+    /// Reference: the range's own bounds; catches an open/closed bound mix-up
+    /// or a NaN slipping through a comparison.
+    #[test]
+    fn range_check_is_closed_and_refuses_non_finite() {
+        let r = Range::new(1.0, 2.0, "m", "why");
+        assert!(r.check(1.0).is_ok() && r.check(2.0).is_ok());
+        assert!(r.check(0.999).unwrap_err().contains("[1, 2] m (why)"));
+        assert!(r.check(f64::NAN).unwrap_err().contains("finite"));
+        assert!(r.check(f64::INFINITY).is_err());
+    }
+}
