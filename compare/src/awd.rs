@@ -34,6 +34,8 @@ use symbolic::Model;
 use symbolic::balance;
 use symbolic::sim::Observation;
 
+use vehicle::fmt_value;
+
 use crate::manoeuvre::{Manoeuvre, ManoeuvreError};
 use crate::run::{RunResult, STATUS_OK, Sample};
 
@@ -96,41 +98,10 @@ fn invalid(
     }
 }
 
-/// Whether a line is a TOML table header `[a.b]` or `[[a.b]]` (not an array value).
-fn is_table_header(line: &str) -> Option<&str> {
-    let l = line.split('#').next().unwrap_or("").trim();
-    let inner = l.strip_prefix('[')?.strip_suffix(']')?;
-    let inner = inner.strip_prefix('[').unwrap_or(inner);
-    let inner = inner.strip_suffix(']').unwrap_or(inner).trim();
-    let key_like = !inner.is_empty()
-        && inner
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.' | ' '));
-    key_like.then_some(inner)
-}
-
-/// The text with the `[sweep]` table's lines blanked (line numbers kept),
-/// and whether there was one.
-fn mask_sweep_table(text: &str) -> (String, bool) {
-    let mut out = String::with_capacity(text.len());
-    let (mut inside, mut found) = (false, false);
-    for line in text.split_inclusive('\n') {
-        if let Some(h) = is_table_header(line) {
-            inside = h == SWEEP_TABLE || h.starts_with("sweep.");
-            found |= inside;
-        }
-        if inside {
-            out.push_str(if line.ends_with('\n') { "\n" } else { "" });
-        } else {
-            out.push_str(line);
-        }
-    }
-    (out, found)
-}
-
-/// Whether a manoeuvre file holds a `[sweep]` table.
+/// Whether a manoeuvre file holds a `[sweep]` table, by a real TOML parse
+/// (a `[sweep]` line inside a multi-line string is text, not a table).
 pub fn is_sweep_text(text: &str) -> bool {
-    mask_sweep_table(text).1
+    toml::de::DeTable::parse(text).is_ok_and(|doc| doc.get_ref().contains_key(SWEEP_TABLE))
 }
 
 impl SweepManoeuvre {
@@ -146,8 +117,12 @@ impl SweepManoeuvre {
 
     /// Parse and validate the TOML text of a sweep file; `file` names it in errors.
     pub fn from_toml_str(text: &str, file: &Path) -> Result<Self, ManoeuvreError> {
-        let (masked, found) = mask_sweep_table(text);
-        if !found {
+        // Parse the TOML once, take the sweep table out and read the rest as
+        // the manoeuvre: spans (lines, columns, field paths) stay those of
+        // the original text.
+        let mut doc = toml::de::DeTable::parse(text)
+            .map_err(|e| crate::manoeuvre::parse_error(text, file, &e))?;
+        if doc.get_mut().remove(SWEEP_TABLE).is_none() {
             return Err(invalid(
                 file,
                 SWEEP_TABLE,
@@ -155,7 +130,9 @@ impl SweepManoeuvre {
                 "a sweep file needs a [sweep] table",
             ));
         }
-        let manoeuvre = Manoeuvre::from_toml_str(&masked, file)?;
+        let manoeuvre = Manoeuvre::deserialize(toml::de::Deserializer::from(doc))
+            .map_err(|e| crate::manoeuvre::parse_error(text, file, &e))?;
+        manoeuvre.validate(file)?;
         let only: SweepOnly = toml::from_str(text).map_err(|e| ManoeuvreError::Parse {
             file: file.to_path_buf(),
             line: e
@@ -197,17 +174,17 @@ impl SweepManoeuvre {
         for (i, xi) in xs.iter().enumerate() {
             let field = format!("sweep.front_split[{i}]");
             if !xi.is_finite() || !(0.0..=1.0).contains(xi) {
-                return Err(invalid(file, &field, xi, "must lie in [0, 1]"));
+                return Err(invalid(file, &field, fmt_value(*xi), "must lie in [0, 1]"));
             }
             if i > 0 && *xi <= xs[i - 1] {
                 return Err(invalid(
                     file,
                     &field,
-                    xi,
+                    fmt_value(*xi),
                     format!(
                         "must be above front_split[{}] = {} (strictly increasing)",
                         i - 1,
-                        xs[i - 1]
+                        fmt_value(xs[i - 1])
                     ),
                 ));
             }
@@ -216,7 +193,13 @@ impl SweepManoeuvre {
             return Err(invalid(
                 file,
                 "sweep.front_split",
-                format!("{xs:?}"),
+                format!(
+                    "[{}]",
+                    xs.iter()
+                        .map(|x| fmt_value(*x))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
                 "must include 0 (the rear-wheel-drive reference of the handling ratio)",
             ));
         }
@@ -262,8 +245,8 @@ impl SweepManoeuvre {
                 return Err(invalid(
                     file,
                     field,
-                    v,
-                    format!("must lie in [0, duration_s = {}]", m.duration_s),
+                    fmt_value(v),
+                    format!("must lie in [0, duration_s = {}]", fmt_value(m.duration_s)),
                 ));
             }
         }
@@ -271,8 +254,8 @@ impl SweepManoeuvre {
             return Err(invalid(
                 file,
                 "sweep.window_t1_s",
-                t1,
-                format!("must be after window_t0_s = {t0}"),
+                fmt_value(t1),
+                format!("must be after window_t0_s = {}", fmt_value(t0)),
             ));
         }
         Ok(())

@@ -23,6 +23,7 @@ pub mod multibody_plant;
 pub mod output;
 pub mod plant;
 pub mod profile;
+pub mod ranges;
 pub mod regress;
 pub mod report;
 pub mod rider;

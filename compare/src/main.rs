@@ -381,6 +381,9 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
         ),
         ModelKind::Multibody => run_multibody(&vehicle, &manoeuvre, a.equivalent, a.json)?,
     };
+    for w in &result.warnings {
+        eprintln!("warning: {w}");
+    }
     let csv = output::write_run_timeseries(&a.out, &result, None)?;
     let summary = SimulateSummary {
         model: a.model.name(),
@@ -501,12 +504,19 @@ fn cmd_reproduce(a: &ReproduceArgs) -> Result<()> {
                 .filter(|c| c.status != run::STATUS_OK)
                 .map(move |c| {
                     format!(
-                        "{} {} ({} at {:?} s)",
-                        m.name, c.model, c.status, c.failure_time_s
+                        "{} {} ({} at {} s)",
+                        m.name,
+                        c.model,
+                        c.status,
+                        c.failure_time_s
+                            .map_or_else(|| "?".to_string(), vehicle::fmt_value)
                     )
                 })
         })
         .collect();
+    for w in report::suite_warnings(&suite.summary) {
+        eprintln!("warning: {w}");
+    }
     if !failed.is_empty() {
         eprintln!(
             "runs that did not complete (see the report): {}",

@@ -30,7 +30,10 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use vehicle::{Range, fmt_value};
+
 use crate::profile::Profile;
+use crate::ranges;
 use crate::rider::{PAPER_SPEED_KI, PAPER_SPEED_KP, PAPER_YAW_RATE_KI, PAPER_YAW_RATE_KP};
 
 /// Default rate at which inputs and the rider are updated [Hz].
@@ -276,7 +279,7 @@ impl Checker<'_> {
         if v.is_finite() {
             Ok(())
         } else {
-            Err(self.fail(field, v, "must be a finite number"))
+            Err(self.fail(field, fmt_value(v), "must be a finite number"))
         }
     }
     pub(crate) fn positive(&self, field: &str, v: f64) -> Result<(), ManoeuvreError> {
@@ -284,16 +287,15 @@ impl Checker<'_> {
         if v > 0.0 {
             Ok(())
         } else {
-            Err(self.fail(field, v, "must be positive"))
+            Err(self.fail(field, fmt_value(v), "must be positive"))
         }
     }
-    pub(crate) fn non_negative(&self, field: &str, v: f64) -> Result<(), ManoeuvreError> {
-        self.finite(field, v)?;
-        if v >= 0.0 {
-            Ok(())
-        } else {
-            Err(self.fail(field, v, "must not be negative"))
-        }
+    /// The documented physical range of the field (see [`crate::ranges`]),
+    /// checked by the vehicle crate's one range helper.
+    pub(crate) fn within(&self, field: &str, v: f64, range: &Range) -> Result<(), ManoeuvreError> {
+        range
+            .check(v)
+            .map_err(|rule| self.fail(field, fmt_value(v), rule))
     }
     fn angle(&self, field: &str, v: f64) -> Result<(), ManoeuvreError> {
         self.finite(field, v)?;
@@ -302,8 +304,11 @@ impl Checker<'_> {
         } else {
             Err(self.fail(
                 field,
-                v,
-                format!("must lie strictly within ±{MAX_INITIAL_ANGLE_RAD} rad (±90°)"),
+                fmt_value(v),
+                format!(
+                    "must lie strictly within ±{} rad (±90°)",
+                    fmt_value(MAX_INITIAL_ANGLE_RAD)
+                ),
             ))
         }
     }
@@ -335,16 +340,24 @@ impl Manoeuvre {
     /// Check every rule; the first violation is returned.
     pub fn validate(&self, file: &Path) -> Result<(), ManoeuvreError> {
         let k = Checker { file };
-        k.positive("duration_s", self.duration_s)?;
-        k.positive("output_rate_hz", self.output_rate_hz)?;
-        k.positive("control_rate_hz", self.control_rate_hz)?;
+        k.within("duration_s", self.duration_s, &ranges::DURATION_S)?;
+        k.within(
+            "output_rate_hz",
+            self.output_rate_hz,
+            &ranges::OUTPUT_RATE_HZ,
+        )?;
+        k.within(
+            "control_rate_hz",
+            self.control_rate_hz,
+            &ranges::CONTROL_RATE_HZ,
+        )?;
         if self.output_rate_hz > self.control_rate_hz {
             return Err(k.fail(
                 "output_rate_hz",
-                self.output_rate_hz,
+                fmt_value(self.output_rate_hz),
                 format!(
                     "must not exceed control_rate_hz = {} (samples are taken at control ticks)",
-                    self.control_rate_hz
+                    fmt_value(self.control_rate_hz)
                 ),
             ));
         }
@@ -352,10 +365,11 @@ impl Manoeuvre {
         if !is_whole(ratio) {
             return Err(k.fail(
                 "control_rate_hz",
-                self.control_rate_hz,
+                fmt_value(self.control_rate_hz),
                 format!(
-                    "must be a whole multiple of output_rate_hz = {} (ratio {ratio})",
-                    self.output_rate_hz
+                    "must be a whole multiple of output_rate_hz = {} (ratio {})",
+                    fmt_value(self.output_rate_hz),
+                    fmt_value(ratio)
                 ),
             ));
         }
@@ -363,32 +377,40 @@ impl Manoeuvre {
         if steps > MAX_CONTROL_STEPS {
             return Err(k.fail(
                 "duration_s",
-                self.duration_s,
+                fmt_value(self.duration_s),
                 format!(
-                    "gives {steps} control steps at control_rate_hz = {}: at most {MAX_CONTROL_STEPS}",
-                    self.control_rate_hz
+                    "gives {} control steps at control_rate_hz = {}: at most {}",
+                    fmt_value(steps),
+                    fmt_value(self.control_rate_hz),
+                    fmt_value(MAX_CONTROL_STEPS)
                 ),
             ));
         }
         if !is_whole(steps) {
             return Err(k.fail(
                 "duration_s",
-                self.duration_s,
+                fmt_value(self.duration_s),
                 format!(
-                    "must be a whole number of control periods 1/control_rate_hz = {} s ({steps} periods)",
-                    1.0 / self.control_rate_hz
+                    "must be a whole number of control periods 1/control_rate_hz = {} s ({} periods)",
+                    fmt_value(1.0 / self.control_rate_hz),
+                    fmt_value(steps)
                 ),
             ));
         }
-        k.positive("initial.speed_mps", self.initial.speed_mps)?;
+        k.within(
+            "initial.speed_mps",
+            self.initial.speed_mps,
+            &ranges::INITIAL_SPEED,
+        )?;
         k.angle("initial.roll_rad", self.initial.roll_rad)?;
         k.angle("initial.steer_rad", self.initial.steer_rad)?;
-        k.finite("initial.yaw_rate_radps", self.initial.yaw_rate_radps)?;
+        k.within(
+            "initial.yaw_rate_radps",
+            self.initial.yaw_rate_radps,
+            &ranges::YAW_RATE,
+        )?;
         if let Some(xi) = self.front_split {
-            k.finite("front_split", xi)?;
-            if !(0.0..=1.0).contains(&xi) {
-                return Err(k.fail("front_split", xi, "must lie in [0, 1]"));
-            }
+            k.within("front_split", xi, &vehicle::ranges::FRONT_SPLIT)?;
         }
         for (name, p) in [
             ("tau_rear", &self.inputs.tau_rear),
@@ -397,27 +419,31 @@ impl Manoeuvre {
             ("tau_drive", &self.inputs.tau_drive),
         ] {
             if let Some(p) = p {
-                p.check(&format!("inputs.{name}"), &k)?;
+                p.check(&format!("inputs.{name}"), &k, &ranges::TORQUE_NM)?;
             }
         }
+        let gain = &ranges::GAIN;
         if let Some(s) = &self.rider.speed {
-            s.target.check("rider.speed.target", &k)?;
-            k.finite("rider.speed.kp", s.kp)?;
-            k.finite("rider.speed.ki", s.ki)?;
+            s.target
+                .check("rider.speed.target", &k, &ranges::SPEED_TARGET)?;
+            k.within("rider.speed.kp", s.kp, gain)?;
+            k.within("rider.speed.ki", s.ki, gain)?;
         }
         if let Some(y) = &self.rider.yaw_rate {
-            y.target.check("rider.yaw_rate.target", &k)?;
-            k.finite("rider.yaw_rate.kp", y.kp)?;
-            k.finite("rider.yaw_rate.ki", y.ki)?;
+            y.target
+                .check("rider.yaw_rate.target", &k, &ranges::YAW_RATE)?;
+            k.within("rider.yaw_rate.kp", y.kp, gain)?;
+            k.within("rider.yaw_rate.ki", y.ki, gain)?;
             if y.sign != 1.0 && y.sign != -1.0 {
-                return Err(k.fail("rider.yaw_rate.sign", y.sign, "must be +1 or -1"));
+                return Err(k.fail("rider.yaw_rate.sign", fmt_value(y.sign), "must be +1 or -1"));
             }
         }
         if let Some(r) = &self.rider.roll {
-            r.target.check("rider.roll.target", &k)?;
-            k.finite("rider.roll.kp", r.kp)?;
-            k.finite("rider.roll.ki", r.ki)?;
-            k.finite("rider.roll.kd", r.kd)?;
+            r.target
+                .check("rider.roll.target", &k, &ranges::ROLL_TARGET)?;
+            k.within("rider.roll.kp", r.kp, gain)?;
+            k.within("rider.roll.ki", r.ki, gain)?;
+            k.within("rider.roll.kd", r.kd, gain)?;
         }
         Ok(())
     }
@@ -451,17 +477,18 @@ impl Manoeuvre {
 
 /// Turn a TOML error into a [`ManoeuvreError::Parse`] with the line, the
 /// column and, where it can be located, the dotted field path.
-fn parse_error(text: &str, file: &Path, e: &toml::de::Error) -> ManoeuvreError {
+pub(crate) fn parse_error(text: &str, file: &Path, e: &toml::de::Error) -> ManoeuvreError {
+    let site = vehicle::error::toml_error_site(text, e);
     let start = e.span().map_or(0, |s| s.start).min(text.len());
-    let before = &text[..start];
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let column = before[line_start..].chars().count() + 1;
     ManoeuvreError::Parse {
         file: file.to_path_buf(),
-        line,
-        column,
-        field: field_path_at(text, start),
+        line: site.line,
+        column: site.column,
+        field: site.field.or_else(|| {
+            text.is_char_boundary(start)
+                .then(|| field_path_at(text, start))
+                .flatten()
+        }),
         message: e.message().to_string(),
     }
 }

@@ -40,7 +40,8 @@ pub enum MultibodyPlantError {
     Build(#[from] multibody::BuildError),
     /// The manoeuvre starts in a way the multibody set-up cannot reproduce.
     #[error(
-        "manoeuvre field `initial.{field}` = {value}: the multibody model starts straight and upright only"
+        "manoeuvre field `initial.{field}` = {value_}: the multibody model starts straight and upright only",
+        value_ = vehicle::fmt_value(*.value)
     )]
     Initial {
         /// The field of `[initial]`.
@@ -135,6 +136,10 @@ pub fn common_observation(o: &multibody::Observation) -> Observation {
 impl Plant for MultibodyPlant {
     fn observe(&self) -> Observation {
         common_observation(&self.machine.observe())
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.machine.split().warnings()
     }
 
     fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {

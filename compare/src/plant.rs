@@ -11,7 +11,7 @@ use crate::manoeuvre::Initial;
 
 /// Why a plant could not advance: its status word, when, and why.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, thiserror::Error)]
-#[error("{status} at t = {t_s} s: {message}")]
+#[error("{status} at t = {} s: {message}", vehicle::fmt_value(*.t_s))]
 pub struct RunFailure {
     /// Short status word, e.g. `capsized`, `diverged`, `tire_lost`.
     pub status: String,
@@ -62,6 +62,12 @@ pub trait Plant {
 
     /// Values of [`extra_columns`](Plant::extra_columns) now, in that order.
     fn extra_signals(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// Adjustments the plant made to the user's data when it was built, one
+    /// sentence each with the amounts (never silent); empty by default.
+    fn warnings(&self) -> Vec<String> {
         Vec::new()
     }
 

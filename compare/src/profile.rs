@@ -8,7 +8,10 @@ use std::f64::consts::TAU;
 
 use serde::{Deserialize, Serialize};
 
+use vehicle::{Range, fmt_value};
+
 use crate::manoeuvre::{Checker, ManoeuvreError};
+use crate::ranges;
 
 /// A scalar function of time. Values are in the unit of the signal the
 /// profile drives (N m for a torque, m/s for a speed target, rad/s for a
@@ -147,16 +150,31 @@ impl Profile {
         }
     }
 
-    /// Check the profile found at field path `at`; the first violation is
-    /// returned, naming the field below `at`.
-    pub(crate) fn check(&self, at: &str, k: &Checker) -> Result<(), ManoeuvreError> {
+    /// Check the profile found at field path `at`, its values in `values`
+    /// (the range of the signal it drives; step sizes such as amplitudes in
+    /// ± the width of that range), its times in [`ranges::PROFILE_TIME_S`];
+    /// the first violation is returned, naming the field below `at`.
+    pub(crate) fn check(
+        &self,
+        at: &str,
+        k: &Checker,
+        values: &Range,
+    ) -> Result<(), ManoeuvreError> {
         let f = |name: &str| format!("{at}.{name}");
+        let width = values.max - values.min;
+        let steps = Range::new(
+            -width,
+            width,
+            values.unit,
+            "a change within the signal's range",
+        );
+        let time = &ranges::PROFILE_TIME_S;
         match self {
-            Profile::Constant { value } => k.finite(&f("value"), *value),
+            Profile::Constant { value } => k.within(&f("value"), *value, values),
             Profile::Step { t_s, before, after } => {
-                k.finite(&f("t_s"), *t_s)?;
-                k.finite(&f("before"), *before)?;
-                k.finite(&f("after"), *after)
+                k.within(&f("t_s"), *t_s, time)?;
+                k.within(&f("before"), *before, values)?;
+                k.within(&f("after"), *after, values)
             }
             Profile::Ramp {
                 t0_s,
@@ -164,13 +182,17 @@ impl Profile {
                 from,
                 to,
             } => {
-                k.finite(&f("t0_s"), *t0_s)?;
-                k.finite(&f("t1_s"), *t1_s)?;
+                k.within(&f("t0_s"), *t0_s, time)?;
+                k.within(&f("t1_s"), *t1_s, time)?;
                 if t1_s <= t0_s {
-                    return Err(k.fail(&f("t1_s"), t1_s, format!("must be after t0_s = {t0_s}")));
+                    return Err(k.fail(
+                        &f("t1_s"),
+                        fmt_value(*t1_s),
+                        format!("must be after t0_s = {}", fmt_value(*t0_s)),
+                    ));
                 }
-                k.finite(&f("from"), *from)?;
-                k.finite(&f("to"), *to)
+                k.within(&f("from"), *from, values)?;
+                k.within(&f("to"), *to, values)
             }
             Profile::Pulse {
                 t0_s,
@@ -178,10 +200,11 @@ impl Profile {
                 amplitude,
                 base,
             } => {
-                k.finite(&f("t0_s"), *t0_s)?;
+                k.within(&f("t0_s"), *t0_s, time)?;
                 k.positive(&f("width_s"), *width_s)?;
-                k.finite(&f("amplitude"), *amplitude)?;
-                k.finite(&f("base"), *base)
+                k.within(&f("width_s"), *width_s, time)?;
+                k.within(&f("amplitude"), *amplitude, &steps)?;
+                k.within(&f("base"), *base, values)
             }
             Profile::Sine {
                 amplitude,
@@ -191,18 +214,18 @@ impl Profile {
                 t0_s,
                 t1_s,
             } => {
-                k.finite(&f("amplitude"), *amplitude)?;
-                k.non_negative(&f("frequency_hz"), *frequency_hz)?;
-                k.finite(&f("phase_rad"), *phase_rad)?;
-                k.finite(&f("offset"), *offset)?;
-                k.finite(&f("t0_s"), *t0_s)?;
+                k.within(&f("amplitude"), *amplitude, &steps)?;
+                k.within(&f("frequency_hz"), *frequency_hz, &ranges::FREQUENCY_HZ)?;
+                k.within(&f("phase_rad"), *phase_rad, &ranges::PHASE_RAD)?;
+                k.within(&f("offset"), *offset, values)?;
+                k.within(&f("t0_s"), *t0_s, time)?;
                 if let Some(end) = t1_s {
-                    k.finite(&f("t1_s"), *end)?;
+                    k.within(&f("t1_s"), *end, time)?;
                     if end <= t0_s {
                         return Err(k.fail(
                             &f("t1_s"),
-                            end,
-                            format!("must be after t0_s = {t0_s}"),
+                            fmt_value(*end),
+                            format!("must be after t0_s = {}", fmt_value(*t0_s)),
                         ));
                     }
                 }
@@ -220,21 +243,21 @@ impl Profile {
                     ));
                 }
                 for (i, t) in t_s.iter().enumerate() {
-                    k.finite(&format!("{at}.t_s[{i}]"), *t)?;
+                    k.within(&format!("{at}.t_s[{i}]"), *t, time)?;
                     if i > 0 && *t <= t_s[i - 1] {
                         return Err(k.fail(
                             &format!("{at}.t_s[{i}]"),
-                            t,
+                            fmt_value(*t),
                             format!(
                                 "must be after t_s[{}] = {} (times strictly increasing)",
                                 i - 1,
-                                t_s[i - 1]
+                                fmt_value(t_s[i - 1])
                             ),
                         ));
                     }
                 }
                 for (i, v) in value.iter().enumerate() {
-                    k.finite(&format!("{at}.value[{i}]"), *v)?;
+                    k.within(&format!("{at}.value[{i}]"), *v, values)?;
                 }
                 Ok(())
             }
@@ -242,8 +265,9 @@ impl Profile {
                 if terms.is_empty() {
                     return Err(k.fail(&f("terms"), "[]", "must hold at least one profile"));
                 }
+                // Each term may step anywhere within the signal's range.
                 for (i, p) in terms.iter().enumerate() {
-                    p.check(&format!("{at}.terms[{i}]"), k)?;
+                    p.check(&format!("{at}.terms[{i}]"), k, &steps)?;
                 }
                 Ok(())
             }

@@ -353,6 +353,7 @@ fn not_started(m: &Manoeuvre, split: f64, message: String) -> RunResult {
         wall_time_s: 0.0,
         real_time_factor: None,
         front_split: m.front_split_or(split),
+        warnings: Vec::new(),
     }
 }
 
@@ -484,6 +485,9 @@ pub struct CaseSummary {
     pub samples: usize,
     /// The metrics; null when the run recorded no sample.
     pub metrics: Option<RunMetrics>,
+    /// Adjustments the model made to the user's data, with the amounts.
+    #[serde(default)]
+    pub warnings: Vec<String>,
 }
 
 /// A model-against-model comparison of one case.
@@ -932,6 +936,7 @@ fn case_summary(r: &JobRun) -> CaseSummary {
         failure_message: r.result.failure.as_ref().map(|f| f.message.clone()),
         samples: r.result.samples.len(),
         metrics: metrics(r),
+        warnings: r.result.warnings.clone(),
     }
 }
 
@@ -1523,6 +1528,20 @@ fn sci(x: Option<f64>, d: usize) -> String {
     x.map_or_else(|| "—".to_string(), |x| format!("{x:.d$e}"))
 }
 
+/// Every distinct warning of the suite's runs, "model: warning", in first-seen order.
+pub fn suite_warnings(s: &SuiteSummary) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for c in s.manoeuvres.iter().flat_map(|m| &m.cases) {
+        for w in &c.warnings {
+            let line = format!("{}: {w}", c.model);
+            if !out.contains(&line) {
+                out.push(line);
+            }
+        }
+    }
+    out
+}
+
 /// A status with its failure time.
 fn status_text(c: &CaseSummary) -> String {
     match c.failure_time_s {
@@ -1768,6 +1787,17 @@ pub fn report_markdown(s: &SuiteSummary) -> String {
                 cell(&failed.join("; "))
             }
         );
+    }
+    let warnings = suite_warnings(s);
+    if !warnings.is_empty() {
+        let _ = writeln!(o, "\n## Warnings\n");
+        let _ = writeln!(
+            o,
+            "Adjustments the models made to the vehicle's data (the runs use the adjusted values):\n"
+        );
+        for w in &warnings {
+            let _ = writeln!(o, "- {}", cell(w));
+        }
     }
     if !s.root_locus.is_empty() {
         let _ = writeln!(o, "\n## Root locus of straight running ({SYMBOLIC})\n");

@@ -55,6 +55,8 @@ pub struct RunResult {
     pub real_time_factor: Option<f64>,
     /// The drive split used, ξ [-].
     pub front_split: f64,
+    /// Adjustments the plant made to the user's data (see [`Plant::warnings`]).
+    pub warnings: Vec<String>,
 }
 
 /// The serializable summary of a run, as printed and written by `awd`.
@@ -76,6 +78,9 @@ pub struct RunSummary {
     pub samples: usize,
     /// The drive split used, ξ [-].
     pub front_split: f64,
+    /// Adjustments the model made to the user's data, with the amounts.
+    #[serde(default)]
+    pub warnings: Vec<String>,
 }
 
 impl RunResult {
@@ -95,6 +100,7 @@ impl RunResult {
             real_time_factor: self.real_time_factor,
             samples: self.samples.len(),
             front_split: self.front_split,
+            warnings: self.warnings.clone(),
         }
     }
 }
@@ -181,6 +187,7 @@ where
         wall_time_s,
         real_time_factor: (wall_time_s > 0.0).then(|| completed / wall_time_s),
         front_split: controls.front_split(),
+        warnings: plant.warnings(),
     }
 }
 

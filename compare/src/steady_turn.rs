@@ -529,6 +529,7 @@ mod tests {
                 real_time_factor: Some(40.0),
                 samples: 5,
                 front_split: 0.0,
+                warnings: Vec::new(),
             },
             window,
             paper: PAPER,

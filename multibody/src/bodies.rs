@@ -262,7 +262,58 @@ pub fn split(v: &Vehicle, spec: &MultibodySpec, layout: &Layout) -> Result<Split
     })
 }
 
+/// Principal moments, ascending, of a symmetric tensor [kg m²].
+fn principal(m: &M3) -> [f64; 3] {
+    vehicle::Inertia {
+        xx: m[0][0],
+        yy: m[1][1],
+        zz: m[2][2],
+        xy: m[0][1],
+        xz: m[0][2],
+        yz: m[1][2],
+    }
+    .principal_moments()
+}
+
 impl Split {
+    /// The adjustments the split made to the user's data, one sentence each
+    /// with the amounts: a remainder body's principal moments raised to
+    /// [`MIN_PRINCIPAL_INERTIA`] or the triangle inequality. Empty when the
+    /// frames contain their parts as given.
+    pub fn warnings(&self) -> Vec<String> {
+        let f = vehicle::fmt_value;
+        [
+            ("main frame", "rear_frame", &self.main_frame, &self.rear_excess),
+            (
+                "steering head",
+                "front_frame",
+                &self.steering_head,
+                &self.front_excess,
+            ),
+        ]
+        .into_iter()
+        .filter(|(.., excess)| excess.iter().flatten().any(|&x| x != 0.0))
+        .map(|(body, frame, part, excess)| {
+            let after = principal(&part.inertia);
+            let before = principal(&msub(part.inertia, *excess));
+            let trace: f64 = (0..3).map(|i| excess[i][i]).sum();
+            format!(
+                "multibody: the {body}'s principal moments ({}, {}, {}) kg m² were raised to ({}, {}, {}) kg m² \
+                 (at least {} kg m², triangle inequality): `{frame}.inertia` is too small for the parts it \
+                 contains; the multibody {frame} has {} kg m² more inertia (trace) than the file",
+                f(before[0]),
+                f(before[1]),
+                f(before[2]),
+                f(after[0]),
+                f(after[1]),
+                f(after[2]),
+                f(MIN_PRINCIPAL_INERTIA),
+                f(trace),
+            )
+        })
+        .collect()
+    }
+
     /// The bodies that make up the rear frame.
     pub fn rear_parts(&self) -> Vec<Part> {
         let mut p = vec![self.main_frame, self.swingarm, self.rear_wheel];

@@ -37,13 +37,13 @@ pub enum BuildError {
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum Failure {
     /// The state became non-finite or ran away past the divergence limits.
-    #[error("diverged at t = {t_s} s")]
+    #[error("diverged at t = {t_s_} s", t_s_ = vehicle::fmt_value(*.t_s))]
     Diverged {
         /// Time of the failing step [s].
         t_s: f64,
     },
     /// |roll| passed the capsize limit.
-    #[error("capsized at t = {t_s} s (roll {roll_rad} rad)")]
+    #[error("capsized at t = {t_s_} s (roll {roll_rad_} rad)", t_s_ = vehicle::fmt_value(*.t_s), roll_rad_ = vehicle::fmt_value(*.roll_rad))]
     Capsized {
         /// Time of the failing step [s].
         t_s: f64,
@@ -51,7 +51,7 @@ pub enum Failure {
         roll_rad: f64,
     },
     /// A tire's slip left the range its law is valid for.
-    #[error("lost the {wheel} tire at t = {t_s} s (theoretical slip {sigma})")]
+    #[error("lost the {wheel} tire at t = {t_s_} s (theoretical slip {sigma_})", t_s_ = vehicle::fmt_value(*.t_s), sigma_ = vehicle::fmt_value(*.sigma))]
     TireLost {
         /// Time of the failing step [s].
         t_s: f64,
@@ -61,7 +61,7 @@ pub enum Failure {
         sigma: f64,
     },
     /// A wheel lost contact with the road for longer than allowed.
-    #[error("the {wheel} wheel left the road at t = {t_s} s (airborne {airborne_s} s)")]
+    #[error("the {wheel} wheel left the road at t = {t_s_} s (airborne {airborne_s_} s)", t_s_ = vehicle::fmt_value(*.t_s), airborne_s_ = vehicle::fmt_value(*.airborne_s))]
     WheelLeftRoad {
         /// Time of the failing step [s].
         t_s: f64,
@@ -71,7 +71,7 @@ pub enum Failure {
         airborne_s: f64,
     },
     /// A suspension reached the end of its travel.
-    #[error("the {suspension} bottomed at t = {t_s} s (travel {travel_m} m)")]
+    #[error("the {suspension} bottomed at t = {t_s_} s (travel {travel_m_} m)", t_s_ = vehicle::fmt_value(*.t_s), travel_m_ = vehicle::fmt_value(*.travel_m))]
     SuspensionBottomed {
         /// Time of the failing step [s].
         t_s: f64,

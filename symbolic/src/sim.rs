@@ -29,16 +29,16 @@ impl Default for SimConfig {
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum Failure {
     /// The state became non-finite.
-    #[error("diverged at t = {t_s} s")]
+    #[error("diverged at t = {t_s_} s", t_s_ = vehicle::fmt_value(*.t_s))]
     Diverged { t_s: f64 },
     /// |roll| passed the capsize limit.
-    #[error("capsized at t = {t_s} s (roll {roll_rad} rad)")]
+    #[error("capsized at t = {t_s_} s (roll {roll_rad_} rad)", t_s_ = vehicle::fmt_value(*.t_s), roll_rad_ = vehicle::fmt_value(*.roll_rad))]
     Capsized { t_s: f64, roll_rad: f64 },
     /// A tire's slip left the range its law is valid for.
-    #[error("lost the {wheel} tire at t = {t_s} s (theoretical slip {sigma})")]
+    #[error("lost the {wheel} tire at t = {t_s_} s (theoretical slip {sigma_})", t_s_ = vehicle::fmt_value(*.t_s), sigma_ = vehicle::fmt_value(*.sigma))]
     TireLost { t_s: f64, wheel: String, sigma: f64 },
     /// The adaptive integrator could not meet its tolerance.
-    #[error("step size underflow at t = {t_s} s")]
+    #[error("step size underflow at t = {t_s_} s", t_s_ = vehicle::fmt_value(*.t_s))]
     StepFailure { t_s: f64 },
 }
 

@@ -54,15 +54,15 @@ pub struct Trim {
 /// Why a trim was not found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TrimError {
-    #[error("trim target {field} = {value} is invalid: {rule}")]
+    #[error("trim target {field} = {value_} is invalid: {rule}", value_ = vehicle::fmt_value(*.value))]
     Invalid {
         field: &'static str,
         value: f64,
         rule: &'static str,
     },
-    #[error("the solution found is no steady turn (roll {roll} rad, steer {steer} rad)")]
+    #[error("the solution found is no steady turn (roll {roll_} rad, steer {steer_} rad)", roll_ = vehicle::fmt_value(*.roll), steer_ = vehicle::fmt_value(*.steer))]
     Unphysical { roll: f64, steer: f64 },
-    #[error("Newton did not converge in {iterations} iterations (residual {residual})")]
+    #[error("Newton did not converge in {iterations} iterations (residual {residual_})", residual_ = vehicle::fmt_value(*.residual))]
     NoConvergence { iterations: usize, residual: f64 },
 }
 

@@ -56,11 +56,7 @@ impl Range {
             ));
         }
         if v < self.min || v > self.max {
-            return Err(format!(
-                "must lie in {} ({})",
-                self.describe(),
-                self.why
-            ));
+            return Err(format!("must lie in {} ({})", self.describe(), self.why));
         }
         Ok(())
     }
@@ -125,8 +121,12 @@ pub const TRAIL: Range = Range::new(1e-3, 0.4, "m", "1 mm to a long chopper trai
 /// Longitudinal positions b, l and a.
 pub const LONGITUDINAL: Range = Range::new(0.02, 2.5, "m", "a child's bicycle to a long tourer");
 /// Height h of the rear-frame mass centre.
-pub const MASS_CENTRE_HEIGHT: Range =
-    Range::new(0.05, 2.5, "m", "a recumbent to a tall rider on a tall machine");
+pub const MASS_CENTRE_HEIGHT: Range = Range::new(
+    0.05,
+    2.5,
+    "m",
+    "a recumbent to a tall rider on a tall machine",
+);
 /// Front-frame mass-centre offsets e and f (either sign).
 pub const FRONT_OFFSET: Range = Range::new(-1.5, 1.5, "m", "within the front frame's size");
 /// Wheel radii Rr, Rf.
@@ -139,11 +139,19 @@ pub const CROWN_RADIUS: Range = Range::new(
     "a knife-edge bicycle tire (≥ 1 mm) to a wide car-like tire",
 );
 /// Rear frame mass Mr (main frame, rider and rear wheel).
-pub const REAR_FRAME_MASS: Range =
-    Range::new(2.0, 1500.0, "kg", "a riderless bicycle to a tourer with two riders");
+pub const REAR_FRAME_MASS: Range = Range::new(
+    2.0,
+    1500.0,
+    "kg",
+    "a riderless bicycle to a tourer with two riders",
+);
 /// Front frame mass Mf (fork, handlebar and front wheel).
-pub const FRONT_FRAME_MASS: Range =
-    Range::new(0.5, 300.0, "kg", "a bicycle fork and wheel to a heavy front end");
+pub const FRONT_FRAME_MASS: Range = Range::new(
+    0.5,
+    300.0,
+    "kg",
+    "a bicycle fork and wheel to a heavy front end",
+);
 /// Diagonal entries of a frame inertia tensor.
 pub const FRAME_INERTIA: Range = Range::new(
     1e-4,
@@ -154,7 +162,12 @@ pub const FRAME_INERTIA: Range = Range::new(
 /// Products of inertia of a frame tensor (either sign).
 pub const FRAME_PRODUCT: Range = Range::new(-2000.0, 2000.0, "kg m²", "as the diagonal entries");
 /// Wheel mass.
-pub const WHEEL_MASS: Range = Range::new(0.1, 100.0, "kg", "a light bicycle wheel to a car-like wheel");
+pub const WHEEL_MASS: Range = Range::new(
+    0.1,
+    100.0,
+    "kg",
+    "a light bicycle wheel to a car-like wheel",
+);
 /// Wheel spin and diametral inertias (also bounded by mass × outer radius²).
 pub const WHEEL_INERTIA: Range = Range::new(
     1e-4,
@@ -198,12 +211,14 @@ pub const MF_PEAK: Range = Range::new(1.0, 2e5, "N", "friction up to ≈ 4 times
 /// Magic Formula curvatures Ex, Ey, Eφ, Et (also ≤ 1).
 pub const MF_CURVATURE: Range = Range::new(-10.0, 1.0, "-", "E > 1 folds the curve back");
 /// Camber stiffness factor Bφ.
-pub const CAMBER_FACTOR: Range = Range::new(0.0, 100.0, "1/rad", "none to a very stiff camber thrust");
+pub const CAMBER_FACTOR: Range =
+    Range::new(0.0, 100.0, "1/rad", "none to a very stiff camber thrust");
 /// Overturning and aligning camber couplings qsx2, ssz3, qdz8 (either sign).
 pub const CAMBER_COUPLING: Range =
     Range::new(-10.0, 10.0, "1/rad", "order-1 coefficients of eqs. 22–25");
 /// Lateral-force couplings qsx3, ssz2 (either sign).
-pub const FORCE_COUPLING: Range = Range::new(-10.0, 10.0, "-", "order-1 coefficients of eqs. 22–23");
+pub const FORCE_COUPLING: Range =
+    Range::new(-10.0, 10.0, "-", "order-1 coefficients of eqs. 22–23");
 /// Pneumatic trail peak Dt.
 pub const PNEUMATIC_TRAIL: Range = Range::new(0.0, 0.3, "m", "none to a long contact patch");
 /// Slip beyond which the tire is lost.
@@ -220,7 +235,12 @@ pub const RIDER_INERTIA: Range = Range::new(1e-3, 500.0, "kg m²", "a dummy load
 /// Products of inertia of the multibody parts (either sign).
 pub const PART_PRODUCT: Range = Range::new(-500.0, 500.0, "kg m²", "as the diagonal entries");
 /// Masses of the swingarm and the fork sliders.
-pub const PART_MASS: Range = Range::new(0.01, 200.0, "kg", "a bicycle chainstay to a shaft-drive arm");
+pub const PART_MASS: Range = Range::new(
+    0.01,
+    200.0,
+    "kg",
+    "a bicycle chainstay to a shaft-drive arm",
+);
 /// Inertia diagonal entries of the swingarm and the sliders.
 pub const PART_INERTIA: Range = Range::new(1e-6, 100.0, "kg m²", "a bicycle part to a heavy arm");
 /// Swingarm length.
@@ -228,8 +248,7 @@ pub const SWINGARM_LENGTH: Range = Range::new(0.05, 2.0, "m", "a bicycle chainst
 /// Fraction of a length (0 to 1).
 pub const FRACTION: Range = Range::new(0.0, 1.0, "-", "a share of the length");
 /// Suspension and tire radial stiffnesses.
-pub const STIFFNESS: Range =
-    Range::new(100.0, 1e8, "N/m", "a very soft spring to the rigid limit");
+pub const STIFFNESS: Range = Range::new(100.0, 1e8, "N/m", "a very soft spring to the rigid limit");
 /// Suspension and tire damping (0: none).
 pub const DAMPING: Range = Range::new(0.0, 1e6, "N s/m", "none to the rigid limit");
 /// Suspension preloads.
@@ -237,7 +256,8 @@ pub const PRELOAD: Range = Range::new(0.0, 1e5, "N", "none to the whole machine'
 /// Suspension travels.
 pub const TRAVEL: Range = Range::new(1e-3, 1.0, "m", "a rigid fork (1 mm) to a long-travel one");
 /// Tire relaxation lengths.
-pub const RELAXATION_LENGTH: Range = Range::new(1e-3, 5.0, "m", "a very stiff to a very soft carcass");
+pub const RELAXATION_LENGTH: Range =
+    Range::new(1e-3, 5.0, "m", "a very stiff to a very soft carcass");
 /// PAC-MC combined-slip weighting stiffnesses rBx1, rBx2, rBy1, rBy2.
 pub const COMBINED_STIFFNESS: Range = Range::new(0.0, 1e4, "-", "none to a very sharp weighting");
 /// PAC-MC weighting shape factors rCx1, rCy1 (also > 0).
@@ -301,12 +321,18 @@ pub fn vehicle_ranges() -> Vec<(&'static str, Range)> {
         ("multibody.{swingarm,fork}.preload", PRELOAD),
         ("multibody.{swingarm,fork}.travel", TRAVEL),
         ("multibody.fork.slider_mass", PART_MASS),
-        ("multibody.fork.slider_mass_centre_above_axle", PART_POSITION),
+        (
+            "multibody.fork.slider_mass_centre_above_axle",
+            PART_POSITION,
+        ),
         ("multibody.fork.slider_inertia.{xx,yy,zz}", PART_INERTIA),
         ("multibody.tires.*.radial_stiffness", STIFFNESS),
         ("multibody.tires.*.radial_damping", DAMPING),
         ("multibody.tires.*.relaxation_length_*", RELAXATION_LENGTH),
-        ("multibody.tires.*.combined.{rbx1,rbx2,rby1,rby2}", COMBINED_STIFFNESS),
+        (
+            "multibody.tires.*.combined.{rbx1,rbx2,rby1,rby2}",
+            COMBINED_STIFFNESS,
+        ),
         ("multibody.tires.*.combined.{rcx1,rcy1}", COMBINED_SHAPE),
         ("multibody.tires.*.combined.{rex1,rey1}", COMBINED_CURVATURE),
     ]

@@ -101,7 +101,8 @@ impl<'a> Checker<'a> {
         ] {
             // C ≥ 2 and E > 1 get their own, more telling message below.
             let shape = matches!(name, "cx" | "cy") && v >= 2.0 && v.is_finite();
-            let curvature = matches!(name, "ex" | "ey" | "e_phi" | "et") && v > 1.0 && v.is_finite();
+            let curvature =
+                matches!(name, "ex" | "ey" | "e_phi" | "et") && v > 1.0 && v.is_finite();
             if !shape && !curvature {
                 self.within(&f(name), v, range)?;
             }
@@ -198,7 +199,10 @@ pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
     }
     k.within("rear_frame.mass", v.rear_frame.mass, &r::REAR_FRAME_MASS)?;
     k.within("front_frame.mass", v.front_frame.mass, &r::FRONT_FRAME_MASS)?;
-    for (name, frame) in [("rear_frame", &v.rear_frame), ("front_frame", &v.front_frame)] {
+    for (name, frame) in [
+        ("rear_frame", &v.rear_frame),
+        ("front_frame", &v.front_frame),
+    ] {
         k.inertia(
             &format!("{name}.inertia"),
             &frame.inertia,
@@ -223,7 +227,11 @@ pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
         let f = |n: &str| format!("wheels.{name}.{n}");
         k.within(&f("mass"), w.mass, &r::WHEEL_MASS)?;
         k.within(&f("spin_inertia"), w.spin_inertia, &r::WHEEL_INERTIA)?;
-        k.within(&f("diametral_inertia"), w.diametral_inertia, &r::WHEEL_INERTIA)?;
+        k.within(
+            &f("diametral_inertia"),
+            w.diametral_inertia,
+            &r::WHEEL_INERTIA,
+        )?;
         if w.mass >= frame.mass {
             return Err(k.fail(
                 &f("mass"),
