@@ -340,6 +340,10 @@ impl Manoeuvre {
     /// Check every rule; the first violation is returned.
     pub fn validate(&self, file: &Path) -> Result<(), ManoeuvreError> {
         let k = Checker { file };
+        // Sign first (the common mistake, and its plain message), then range.
+        k.positive("duration_s", self.duration_s)?;
+        k.positive("output_rate_hz", self.output_rate_hz)?;
+        k.positive("control_rate_hz", self.control_rate_hz)?;
         k.within("duration_s", self.duration_s, &ranges::DURATION_S)?;
         k.within(
             "output_rate_hz",

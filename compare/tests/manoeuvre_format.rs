@@ -300,7 +300,7 @@ fn unknown_and_missing_fields_are_parse_errors() {
     );
     parse_failure(
         &with("[inputs]\ntau_steer = { kind = \"pulse\", t0_s = 1, widht_s = 1, amplitude = 1 }\n"),
-        "inputs.tau_steer",
+        "inputs.tau_steer.widht_s",
         "unknown field `widht_s`",
     );
     parse_failure(
@@ -316,7 +316,7 @@ fn unknown_and_missing_fields_are_parse_errors() {
     );
     parse_failure(
         &with("[rider.speed]\nkp = 1.0\n"),
-        "rider.speed",
+        "rider.speed.target",
         "missing field `target`",
     );
     parse_failure(
@@ -346,12 +346,8 @@ fn timing_rules() {
     assert!(m.contains("whole multiple of output_rate_hz = 60"), "{m}");
     let m = invalid(&base("1.0005", "100.0", "1000.0"), "duration_s", "1.0005");
     assert!(m.contains("whole number of control periods"), "{m}");
-    let m = invalid(
-        &base("1e12", "100.0", "1000.0"),
-        "duration_s",
-        "1000000000000",
-    );
-    assert!(m.contains("at most"), "{m}");
+    let m = invalid(&base("1e12", "100.0", "1000.0"), "duration_s", "1e12");
+    assert!(m.contains("must lie in [0.001, 3600] s"), "{m}");
     let ok = parse(&base("0.1", "100.0", "1000.0")).unwrap();
     assert_eq!(ok.control_steps(), 100);
     assert_eq!(ok.output_every(), 10);
@@ -501,7 +497,7 @@ fn gain_rules() {
     );
     parse_failure(
         &with("[rider.roll]\ntarget = { kind = \"constant\", value = 0 }\nkp = 1\nki = 1\n"),
-        "rider.roll",
+        "rider.roll.kd",
         "missing field `kd`",
     );
     let m = parse(&with(
