@@ -140,7 +140,7 @@ fn simulate_with_bad_vehicle_names_the_field() {
     let err = stderr(&o);
     assert!(
         err.contains(&format!(
-            "{}: field `rear_frame.mass` = -1: must be positive",
+            "{}: field `rear_frame.mass` = -1: must lie in [2, 1500] kg",
             v.display()
         )),
         "{err}"
