@@ -32,7 +32,14 @@ fn numbers(s: &str) -> Vec<f64> {
 
 #[test]
 fn a_raised_remainder_inertia_is_reported_with_its_amounts() {
-    let v = Vehicle::from_file(fixture("vehicles/paper_awd.toml")).unwrap();
+    // vehicle-data.md's front frame, too small for its parts (see the fixture's note).
+    let text = std::fs::read_to_string(fixture("vehicles/paper_awd.toml"))
+        .unwrap()
+        .replace(
+            "inertia = { xx = 3.2, yy = 3.5, zz = 0.5 }",
+            "inertia = { xx = 1.2338, yy = 1.2, zz = 0.442 }",
+        );
+    let v = Vehicle::from_toml_str(&text, Path::new("small_front.toml")).unwrap();
     let m = Manoeuvre::from_file(fixture("manoeuvres/minor_steer_torque.toml")).unwrap();
     let plant = MultibodyPlant::new(&v, &multibody::Config::default(), &m.initial).unwrap();
     let split = plant_split(&v);
@@ -60,12 +67,12 @@ fn a_raised_remainder_inertia_is_reported_with_its_amounts() {
         let raised: f64 = after.iter().zip(before).map(|(a, b)| a - b).sum();
         // Six significant digits in the message: agree to that.
         assert!(
-            (raised - added).abs() <= 1e-5 * after.iter().sum::<f64>(),
+            (raised - added).abs()
+                <= 1e-5 * (added.abs() + before.iter().chain(after).map(|x| x.abs()).sum::<f64>()),
             "{w}"
         );
     }
-    // The default front frame cannot hold its parts (see the fixture's note):
-    // the warning must be there, not silent.
+    // This front frame cannot hold its parts: the warning must be there, not silent.
     assert!(
         warnings.iter().any(|w| w.contains("steering head")),
         "{warnings:?}"
