@@ -334,6 +334,10 @@ fn load_manoeuvre(text: &str, file: &Path, sweep: bool) -> Result<Manoeuvre, Man
     }
 }
 
+/// One mutant: label, text, whether it mutates the whole file, and the
+/// manoeuvre file it comes from (with whether it is a sweep); `None` for the vehicle.
+type Case = (String, String, bool, Option<(PathBuf, bool)>);
+
 #[derive(Default)]
 struct Tally {
     refused: usize,
@@ -379,7 +383,7 @@ fn mutated_inputs_are_refused_by_name_or_run_cleanly() {
 
     // Vehicle mutants, run under the shortened minor steering manoeuvre.
     let vtext = std::fs::read_to_string(fixtures().join("vehicles/paper_awd.toml")).unwrap();
-    let mut cases: Vec<(String, String, bool, Option<(PathBuf, bool)>)> = mutants(&vtext, &mut rng)
+    let mut cases: Vec<Case> = mutants(&vtext, &mut rng)
         .into_iter()
         .map(|(l, t, single)| (format!("paper_awd.toml {l}"), t, !single, None))
         .collect();
