@@ -57,12 +57,21 @@ fn a_large_steering_torque_capsizes_the_machine() {
     assert!(t < 5.0);
 }
 
+/// The loader refuses a 1e308 N m torque by its range (`docs/input-ranges.md`),
+/// so the input is set on the loaded manoeuvre directly: the run loop must
+/// still end a run whose state overflows with `diverged`, keeping what came
+/// before.
 #[test]
 fn a_non_finite_input_diverges() {
-    let m = manoeuvre(
-        "tau_rear = { kind = \"table\", t_s = [0.0, 1.0, 1.01, 9.0], value = [0.0, 0.0, 1e308, 1e308] }",
+    let mut m = manoeuvre(
+        "tau_rear = { kind = \"step\", t_s = 1.0, before = 0.0, after = 10.0 }",
         15.0,
     );
+    m.inputs.tau_rear = Some(compare::Profile::Step {
+        t_s: 1.0,
+        before: 0.0,
+        after: 1e308,
+    });
     check_stop(&m, "diverged");
 }
 

@@ -157,25 +157,46 @@ fn linearize_reports_a_failing_speed_and_carries_on() {
     assert!(stderr(&o).contains("300 m/s"), "{}", stderr(&o));
 }
 
-/// Reference: the documented budgets of `compare::budget`, against the
-/// issue's examples (`duration_s = 1e7` grew memory for ever,
-/// `control_rate_hz = 1e6` ran for minutes). Bug caught: an unbounded run
-/// accepted instead of refused up front with the numbers.
+/// Reference: the documented budgets of `compare::budget` and the input
+/// ranges of `docs/input-ranges.md`. The examples (`duration_s =
+/// 1e7` grew memory for ever, `control_rate_hz = 1e6` ran for minutes) are
+/// now outside their fields' ranges and refused by name; values inside the
+/// ranges whose product exceeds a budget are refused by the budget with the
+/// numbers. Bug caught: an unbounded run accepted instead of refused up front.
 #[test]
 fn runs_past_the_budget_are_refused_up_front_with_the_numbers() {
     let s = Scratch::new("exit-budget");
     let base = std::fs::read_to_string(fixture("manoeuvres/steady_turn.toml")).unwrap();
-    for (from, to, needle) in [
-        ("duration_s = 30.0", "duration_s = 1e7", "control steps"),
+    let cases: [(&[(&str, &str)], &str); 4] = [
+        (&[("duration_s = 30.0", "duration_s = 1e7")], "field `duration_s`"),
         (
-            "control_rate_hz = 100.0",
-            "control_rate_hz = 1e6",
-            "control steps",
+            &[("control_rate_hz = 100.0", "control_rate_hz = 1e6")],
+            "field `control_rate_hz`",
         ),
-    ] {
-        assert!(base.contains(from));
+        (
+            &[
+                ("duration_s = 30.0", "duration_s = 3600.0"),
+                ("control_rate_hz = 100.0", "control_rate_hz = 1000.0"),
+            ],
+            "run budget of 2.0000e6 (MAX_CONTROL_STEPS)",
+        ),
+        (
+            &[
+                ("duration_s = 30.0", "duration_s = 3600.0"),
+                ("output_rate_hz = 100.0", "output_rate_hz = 200.0"),
+                ("control_rate_hz = 100.0", "control_rate_hz = 200.0"),
+            ],
+            "run budget of 5.0000e5 (MAX_OUTPUT_SAMPLES)",
+        ),
+    ];
+    for (edits, needle) in cases {
+        let mut text = base.clone();
+        for (from, to) in edits {
+            assert!(text.contains(from), "{from}");
+            text = text.replacen(from, to, 1);
+        }
         let m = s.path().join("big.toml");
-        std::fs::write(&m, base.replacen(from, to, 1)).unwrap();
+        std::fs::write(&m, text).unwrap();
         let out = s.path().join("out");
         let started = std::time::Instant::now();
         let o = awd(&[
@@ -189,7 +210,7 @@ fn runs_past_the_budget_are_refused_up_front_with_the_numbers() {
         assert!(started.elapsed().as_secs_f64() < 10.0, "refused up front");
         assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
         let err = stderr(&o);
-        assert!(err.contains("run budget") && err.contains(needle), "{err}");
+        assert!(err.contains(needle), "{needle}: {err}");
         assert!(!out.exists(), "nothing written");
     }
 }

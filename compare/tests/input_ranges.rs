@@ -64,7 +64,7 @@ fn the_issue_examples_are_refused_with_field_value_and_range() {
             "wheels.rear.diametral_inertia",
             "1e30",
         ),
-        ("qsx2 = 0.20", "qsx2 = 1e30", "tires.rear.qsx2", "1e30"),
+        ("qsx2 = 0.0", "qsx2 = 1e30", "tires.rear.qsx2", "1e30"),
         (
             "rear_crown_radius = 0.080",
             "rear_crown_radius = 1e-30",

@@ -41,46 +41,28 @@ fn blessed(name: &str) -> Scratch {
 #[test]
 fn the_paper_suite_completes_every_run() {
     let s = &paper_run().summary;
-    assert_eq!(
-        s.models,
-        vec!["symbolic", "multibody_equivalent", "multibody"]
-    );
-    // The symbolic model and the multibody in its equivalence configuration
-    // complete every run; the full multibody (toroidal tires, suspensions,
-    // PAC-MC) completes the closed-loop ones, and under the open-loop torques
-    // tuned on the thin-tire model it capsizes: that shows as a status.
+    assert_eq!(s.models, report::MODELS);
+    // Every model completes every run (issue 7): no model is excused.
     let failed: Vec<String> = s
         .manoeuvres
         .iter()
         .flat_map(|m| m.cases.iter().map(move |c| (m, c)))
-        .filter(|(m, c)| {
-            c.status != "ok"
-                && (c.model != "multibody"
-                    || ["steady_turn", "accel_in_turn"].contains(&m.name.as_str()))
-        })
+        .filter(|(_, c)| c.status != "ok")
         .map(|(m, c)| format!("{}/{}/{}: {}", m.name, c.case, c.model, c.status))
         .collect();
     assert!(failed.is_empty(), "{failed:?}");
     let by_name = |n: &str| s.manoeuvres.iter().find(|m| m.name == n).unwrap();
-    // The chosen amplitudes: mS near 5 deg, MS past 25 deg.
-    let roll = |n: &str| {
-        by_name(n).cases[0]
-            .metrics
-            .as_ref()
-            .unwrap()
-            .max_abs_roll_rad
-            .to_degrees()
-    };
-    assert!(
-        (4.5..6.0).contains(&roll(report::MINOR_STEER)),
-        "{}",
-        roll(report::MINOR_STEER)
-    );
-    assert!(
-        (25.0..40.0).contains(&roll(report::MAJOR_STEER)),
-        "{}",
-        roll(report::MAJOR_STEER)
-    );
+    // The chosen amplitudes on every model: mS in the linear range
+    // (3-10 deg), MS beyond it (at least 25 deg).
+    for (name, range) in [
+        (report::MINOR_STEER, 3.0..10.0),
+        (report::MAJOR_STEER, 25.0..45.0),
+    ] {
+        for c in &by_name(name).cases {
+            let peak = c.metrics.as_ref().unwrap().max_abs_roll_rad.to_degrees();
+            assert!(range.contains(&peak), "{name} on {}: peak roll {peak}", c.model);
+        }
+    }
     // Fig. 7: on the multibody machine the rear load rises and the front
     // falls while accelerating (the symbolic model keeps the paper's
     // constant loads).

@@ -192,7 +192,11 @@ mod tests {
         let mut x = 1.0f64;
         for _ in 0..100 {
             let next = x - h * k / v / m * x;
-            assert!(next >= 0.0 && next < x, "no overshoot at the stable step");
+            // c h / m = 1 exactly up to round-off: next is 0 within a few ulps.
+            assert!(
+                next >= -4.0 * f64::EPSILON * x && next < x,
+                "no overshoot at the stable step"
+            );
             x = next;
         }
         // Three times the stable step is past the limit 2 and grows.

@@ -120,9 +120,17 @@ fn too_much_drive_torque_on_ice_loses_the_rear_tire() {
     );
 }
 
+/// A steady 8 N m steering torque leans the machine until it falls: with
+/// the calibrated tires the front tire leaves its law's slip range at
+/// a roll between 0.9 and 1.2 rad (4.5 s), before the default 1.2 rad limit,
+/// so the capsize limit is set to 0.9 rad here to
+/// check the capsize status itself (reached at ≈ 4.1 s).
 #[test]
 fn a_steady_steer_torque_capsizes_it() {
-    let mut m = common::machine(&Config::default());
+    let mut m = common::machine(&Config {
+        capsize_roll_rad: 0.9,
+        ..Config::default()
+    });
     m.set_straight_running(15.0);
     let inputs = Inputs {
         tau_steer: 8.0,
