@@ -80,7 +80,11 @@ fn the_family_agrees_where_its_physics_is_the_same() {
     for r in &rows {
         assert_eq!(r.status, STATUS_OK, "{}: {}", r.model, r.status);
     }
-    assert_same_turn(&rows, "symbolic_toroidal_static", "multibody_torus_equivalent");
+    assert_same_turn(
+        &rows,
+        "symbolic_toroidal_static",
+        "multibody_torus_equivalent",
+    );
     assert_same_turn(&rows, "symbolic", "multibody_equivalent");
 }
 

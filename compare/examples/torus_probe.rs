@@ -75,7 +75,10 @@ fn main() {
         avg(&|s| s.inputs.tau_steer)
     );
     type W = fn(&compare::run::Sample) -> symbolic::sim::WheelSignals;
-    let wheels: [(&str, W); 2] = [("rear", |s| s.observation.rear), ("front", |s| s.observation.front)];
+    let wheels: [(&str, W); 2] = [
+        ("rear", |s| s.observation.rear),
+        ("front", |s| s.observation.front),
+    ];
     for (w, f) in wheels {
         println!(
             "  {w}: fx {:.2} fy {:.2} fz {:.2} mx {:.3} mz {:.3} alpha {:.5} camber {:.5} lambda {:.6}",

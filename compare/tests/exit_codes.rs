@@ -168,7 +168,10 @@ fn runs_past_the_budget_are_refused_up_front_with_the_numbers() {
     let s = Scratch::new("exit-budget");
     let base = std::fs::read_to_string(fixture("manoeuvres/steady_turn.toml")).unwrap();
     let cases: [(&[(&str, &str)], &str); 4] = [
-        (&[("duration_s = 30.0", "duration_s = 1e7")], "field `duration_s`"),
+        (
+            &[("duration_s = 30.0", "duration_s = 1e7")],
+            "field `duration_s`",
+        ),
         (
             &[("control_rate_hz = 100.0", "control_rate_hz = 1e6")],
             "field `control_rate_hz`",

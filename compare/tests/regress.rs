@@ -60,7 +60,11 @@ fn the_paper_suite_completes_every_run() {
     ] {
         for c in &by_name(name).cases {
             let peak = c.metrics.as_ref().unwrap().max_abs_roll_rad.to_degrees();
-            assert!(range.contains(&peak), "{name} on {}: peak roll {peak}", c.model);
+            assert!(
+                range.contains(&peak),
+                "{name} on {}: peak roll {peak}",
+                c.model
+            );
         }
     }
     // Fig. 7: on the multibody machine the rear load rises and the front
