@@ -78,7 +78,7 @@ fn the_issue_examples_are_refused_with_field_value_and_range() {
             "multibody.tires.rear.radial_stiffness",
             "1e-30",
         ),
-        ("b = 0.510", "b = 1e30", "geometry.b", "1e30"),
+        ("b = 0.4846", "b = 1e30", "geometry.b", "1e30"),
         ("bx = 12.0", "bx = 1e30", "tires.rear.bx", "1e30"),
     ] {
         let msg = Vehicle::from_toml_str(&edit(&v, old, new), Path::new("v.toml"))

@@ -189,16 +189,15 @@ mod tests {
     fn the_stable_step_keeps_explicit_euler_on_a_damper_monotone() {
         let (k, v, m) = (3.0e7, 5.0, 8.0);
         let h = stable_step(k, v, m);
-        let mut x = 1.0f64;
-        for _ in 0..100 {
-            let next = x - h * k / v / m * x;
-            // c h / m = 1 exactly up to round-off: next is 0 within a few ulps.
-            assert!(
-                next >= -4.0 * f64::EPSILON * x && next < x,
-                "no overshoot at the stable step"
-            );
-            x = next;
-        }
+        // One explicit Euler step multiplies x by 1 − c h / m: at the stable
+        // step that factor is 1 − STIFFNESS_STEP_SAFETY, in [0, 1): no
+        // overshoot, no growth.
+        let factor = 1.0 - h * k / v / m;
+        assert!(
+            (factor - (1.0 - STIFFNESS_STEP_SAFETY)).abs() < 1e-12,
+            "factor {factor}"
+        );
+        assert!((-1e-12..1.0).contains(&factor), "no overshoot: {factor}");
         // Three times the stable step is past the limit 2 and grows.
         let mut y = 1.0f64;
         for _ in 0..10 {
