@@ -158,19 +158,25 @@ pub fn explain_pair(
     modes: &[crate::family_modes::ModelModes],
 ) -> String {
     let mut parts = Vec::new();
-    if let (Some(c), Some(r)) = (find(rows, candidate), find(rows, reference)) {
-        if let (Some(tc), Some(tr), Some(pc), Some(pr)) =
-            (c.steer_torque_nm, r.steer_torque_nm, c.roll_rad, r.roll_rad)
-        {
-            parts.push(format!(
-                "in the steady turn `{candidate}` needs {:.3} N m of steering torque at {:.2}° of \
-                 roll, `{reference}` {:.3} N m at {:.2}°",
-                tc.mean,
-                pc.mean.to_degrees(),
-                tr.mean,
-                pr.mean.to_degrees()
-            ));
-        }
+    let steady = find(rows, candidate)
+        .zip(find(rows, reference))
+        .and_then(|(c, r)| {
+            Some((
+                c.steer_torque_nm?,
+                r.steer_torque_nm?,
+                c.roll_rad?,
+                r.roll_rad?,
+            ))
+        });
+    if let Some((tc, tr, pc, pr)) = steady {
+        parts.push(format!(
+            "in the steady turn `{candidate}` needs {:.3} N m of steering torque at {:.2}° of \
+             roll, `{reference}` {:.3} N m at {:.2}°",
+            tc.mean,
+            pc.mean.to_degrees(),
+            tr.mean,
+            pr.mean.to_degrees()
+        ));
     }
     let cap = |m: &str| crate::family_modes::find(modes, m, "capsize").map(|v| v.re);
     if let (Some(a), Some(b)) = (cap(candidate), cap(reference)) {

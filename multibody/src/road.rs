@@ -118,7 +118,7 @@ impl Road {
             }
             for (lo, hi, axis) in [(p.x_min, p.x_max, "x"), (p.y_min, p.y_max, "y")] {
                 // Infinite bounds are allowed (a half-plane); NaN or an empty range is not.
-                if !(lo < hi) {
+                if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
                     return Err((
                         format!("road.friction[{i}].{axis}_max"),
                         hi,

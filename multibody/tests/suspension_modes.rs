@@ -123,7 +123,7 @@ fn linear_modes(m: &Machine) -> Vec<(f64, f64)> {
     });
     // Rear: axle relative to the pivot, (−u̇ rise / L, u̇) for u̇ = u̇_r.
     let lever = susp.lever;
-    let rise = l.pivot[2] * -1.0 - (-l.rear_axle[2]);
+    let rise = -l.pivot[2] + l.rear_axle[2];
     let rel_x = [0.0, 0.0, 0.0, 0.0, -rise / lever];
     let rel_z = [0.0, 0.0, 0.0, 0.0, 1.0];
     let f = spec.swingarm.mass_centre_fraction;
@@ -208,7 +208,7 @@ fn free_response(config: &Config) -> Vec<Vec<f64>> {
     let (fork, swing) = (sag.fork.sag + FORK_KICK, sag.swingarm.sag + SWING_KICK);
     m.displace(0.0, fork, swing);
     let n = (DURATION / SAMPLE).round() as usize;
-    let mut ch = vec![Vec::with_capacity(n); 4];
+    let mut ch: Vec<Vec<f64>> = (0..4).map(|_| Vec::with_capacity(n)).collect();
     for _ in 0..n {
         let o = m.observe();
         for (c, x) in ch
