@@ -93,6 +93,15 @@ fn run(model: &str, m: &Manoeuvre) -> RunResult {
     run_model(model, &vehicle(), &config, m, &mut |_| {}).unwrap()
 }
 
+/// Largest |roll| of a run [deg].
+fn peak_roll_deg(r: &RunResult) -> f64 {
+    r.samples
+        .iter()
+        .map(|s| s.observation.roll.abs())
+        .fold(0.0, f64::max)
+        .to_degrees()
+}
+
 fn distance(r: &RunResult) -> f64 {
     r.samples
         .windows(2)
@@ -109,12 +118,7 @@ fn minor_steering_torque_completes_on_every_model_and_the_torus_model_tracks_the
     let runs: Vec<(&str, RunResult)> = MODELS.iter().map(|&n| (n, run(n, &m))).collect();
     for (n, r) in &runs {
         assert_eq!(r.status, STATUS_OK, "{n} on mS: {:?}", r.failure);
-        let peak = r
-            .samples
-            .iter()
-            .map(|s| s.observation.roll.abs())
-            .fold(0.0, f64::max)
-            .to_degrees();
+        let peak = peak_roll_deg(r);
         eprintln!("mS {n}: peak roll {peak:.2} deg");
     }
     let full = &runs.iter().find(|(n, _)| *n == "multibody").unwrap().1;
@@ -134,12 +138,7 @@ fn minor_steering_torque_completes_on_every_model_and_the_torus_model_tracks_the
             assert!(path <= 0.05, "trajectory {:.2} %", 100.0 * path);
         }
     }
-    let peak_full = full
-        .samples
-        .iter()
-        .map(|s| s.observation.roll.abs())
-        .fold(0.0, f64::max)
-        .to_degrees();
+    let peak_full = peak_roll_deg(full);
     assert!(
         (3.0..=10.0).contains(&peak_full),
         "mS must stay in the linear range on the full machine: peak {peak_full:.2} deg"
@@ -152,12 +151,7 @@ fn major_steering_torque_completes_on_every_model_beyond_the_linear_range() {
     for &n in MODELS {
         let r = run(n, &m);
         assert_eq!(r.status, STATUS_OK, "{n} on MS: {:?}", r.failure);
-        let peak = r
-            .samples
-            .iter()
-            .map(|s| s.observation.roll.abs())
-            .fold(0.0, f64::max)
-            .to_degrees();
+        let peak = peak_roll_deg(&r);
         eprintln!("MS {n}: peak roll {peak:.2} deg");
         if n != "symbolic" && n != "multibody_equivalent" {
             assert!(peak >= 25.0, "MS on {n}: peak roll {peak:.2} deg");
