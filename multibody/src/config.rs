@@ -58,6 +58,21 @@ pub enum TireLoads {
     Static,
 }
 
+/// Where the tire's road reaction (X, Y, Z) is applied to the wheel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ForcePoint {
+    /// The undeformed tire's lowest point P, δ below the road: the wheel's
+    /// moment arms are the rigid-wheel ones of the symbolic model (its wheel
+    /// centre R above the road), the radial spring only carrying the load.
+    #[default]
+    UndeformedBottom,
+    /// The contact on the road, P + δ n (Pacejka's contact point C): the
+    /// compliant tire's arms; against `UndeformedBottom` the traction's pitch
+    /// moment about the mass centre is smaller by X δ (≈ 9 N m at 740 N).
+    Road,
+}
+
 /// Run configuration. Plain data: serialise it beside results.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -103,6 +118,9 @@ pub struct Config {
     pub capsize_roll_rad: f64,
     /// Time a wheel may stay off the road before a run stops [s].
     pub airborne_limit_s: f64,
+    /// Where the tire forces act on the wheel.
+    #[serde(default)]
+    pub force_point: ForcePoint,
     /// Sub-step a step whose tires are too stiff for it (the stable-step
     /// rule of `multibody::chatter`); off only to show the chatter it prevents.
     #[serde(default = "stiffness_substeps_default")]
@@ -133,6 +151,7 @@ impl Default for Config {
             drag_at_ground: false,
             capsize_roll_rad: DEFAULT_CAPSIZE_ROLL_RAD,
             airborne_limit_s: DEFAULT_AIRBORNE_LIMIT_S,
+            force_point: ForcePoint::UndeformedBottom,
             stiffness_substeps: true,
         }
     }

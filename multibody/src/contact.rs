@@ -25,9 +25,11 @@ pub const CONTACT_ITERATIONS: usize = 2;
 /// The contact of one tire, engine axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contact {
-    /// Undeformed tire's lowest point P: where forces act [m].
+    /// Undeformed tire's lowest point P, δ below the road: where the tire
+    /// forces act by default (`ForcePoint::UndeformedBottom`) [m].
     pub point: Vector,
-    /// Contact centre on the road, P + δ n [m].
+    /// Contact centre on the road, P + δ n (Pacejka's contact point C; the
+    /// force point of `ForcePoint::Road`) [m].
     pub road_point: Vector,
     /// Road normal, up [-].
     pub normal: Vector,

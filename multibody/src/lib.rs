@@ -53,7 +53,7 @@ pub mod suspension;
 pub mod tire;
 
 pub use actuation::Inputs;
-pub use config::{Config, Suspension, TireLaw, TireLoads};
+pub use config::{Config, ForcePoint, Suspension, TireLaw, TireLoads};
 pub use error::{BuildError, Failure};
 pub use machine::Machine;
 pub use observe::{Energy, Observation, WheelSignals};

@@ -10,8 +10,8 @@ use crate::actuation::{Inputs, drag, force_pair, torque_pair};
 use crate::axes::{tensor_to_engine, to_engine, to_paper};
 use crate::bodies::{Split, split};
 use crate::config::{
-    Config, EQUIVALENT_RADIAL_DAMPING_RATIO, EQUIVALENT_RADIAL_STIFFNESS_SCALE, Suspension,
-    TireLaw, TireLoads,
+    Config, EQUIVALENT_RADIAL_DAMPING_RATIO, EQUIVALENT_RADIAL_STIFFNESS_SCALE, ForcePoint,
+    Suspension, TireLaw, TireLoads,
 };
 use crate::contact::{Contact, locate};
 use crate::engine::Engine;
@@ -530,12 +530,16 @@ impl Machine {
             bodies[h].reset_forces(false);
             bodies[h].reset_torques(false);
         }
-        // Tires: forces at P, moments about the tire axes, on the wheel.
+        // Tires: forces at the configured point, moments about the tire axes.
         for (w, e) in [rig.rear_wheel, rig.front_wheel].into_iter().zip(wheels) {
             let c = &e.contact;
             let f = c.heading * e.forces.x + c.lateral * e.forces.y + c.normal * e.radial_force;
             let m = c.heading * e.forces.mx - c.normal * e.forces.mz;
-            bodies[w].add_force_at_point(f, c.point, false);
+            let at = match self.config.force_point {
+                ForcePoint::UndeformedBottom => c.point,
+                ForcePoint::Road => c.road_point,
+            };
+            bodies[w].add_force_at_point(f, at, false);
             bodies[w].add_torque(m, false);
         }
         // Rider torques: drive pairs about the axles, steering pair about the axis.

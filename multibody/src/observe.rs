@@ -314,6 +314,16 @@ impl Machine {
         }
     }
 
+    /// Mass centre of the whole machine (every body), paper axes [m].
+    pub fn mass_centre(&self) -> [f64; 3] {
+        let (mut mass, mut c) = (0.0, Vector::ZERO);
+        for &(h, m, _) in &self.inertias {
+            mass += m;
+            c += self.body(h).position * m;
+        }
+        to_paper(c / mass)
+    }
+
     /// Total angular momentum about the machine's mass centre, paper axes [N m s].
     pub fn angular_momentum(&self) -> [f64; 3] {
         let (mut mass, mut c, mut p) = (0.0, Vector::ZERO, Vector::ZERO);

@@ -44,7 +44,6 @@ fn roll_after(v: &vehicle::Vehicle, compensation: [f64; 3]) -> f64 {
 /// Catches: the flywheel dropped from the rig, geared n² or 1 instead of n,
 /// spinning the wrong way, or its moment lost by the joint coupling.
 #[test]
-#[ignore = "C1: written, type-checked, never run before the deadline"]
 fn flywheel_needs_j_n_omega_big_omega_on_a_yawing_frame() {
     let v = common::vehicle();
     let (j, n) = (v.flywheels.rear.inertia, v.flywheels.rear.ratio);

@@ -1,14 +1,19 @@
-//! Longitudinal load transfer of the full machine (dynamic loads, free
-//! suspension) against the whole machine's pitch balance (issue 8, item 6).
+//! Longitudinal load transfer of the full machine against the whole
+//! machine's pitch balance (issue 8, item 6).
 //!
 //! Moments about the front contact, machine accelerating at a with drag D
 //! at the centre-of-pressure height h_cp (paper axes, rolling wheels):
 //! ΔZr w = m a hG + D h_cp + a Σ Ispin/R, the last term the rate of change
-//! of the wheels' and the geared flywheel's spin angular momentum.
+//! of the wheels' and the geared flywheel's spin angular momentum. That
+//! classical form holds for a machine of fixed geometry (suspension
+//! locked); on its springs the machine rises and pitches under drive (the
+//! mass centre 9.5 mm higher, 3.4 mm further back against the contacts at
+//! 250 N m) and the transfer is 3.7 % above it, so the free machine is
+//! checked against the same balance written with its current geometry.
 
 mod common;
 
-use multibody::{Config, Inputs, Machine};
+use multibody::{Config, ForcePoint, Inputs, Machine, Suspension};
 use vehicle::WheelId;
 
 /// Tolerance on the transferred load, of the transfer [-].
@@ -72,23 +77,91 @@ fn transfer(config: &Config, drive: f64) -> (f64, f64, f64) {
     (measured, front, predicted)
 }
 
-/// Reference: the pitch balance of the whole machine about the front
-/// contact, ΔZr = (m a hG + D h_cp + a Σ Ispin/R)/w, with m, hG summed over
-/// the split's parts, a from the machine's speed (central difference), D
-/// = ½ ρ CdA u²; suspension settled after 2 s of steady drive.
+/// Reference: the classical pitch balance of a rigid machine about the
+/// front contact, ΔZr = (m a hG + D h_cp + a Σ Ispin/R)/w, with m, hG summed
+/// over the split's parts, a from the machine's speed (central difference),
+/// D = ½ ρ CdA u²; suspension locked, forces on the road (a rigid machine's
+/// arms), 2 s of steady drive; the mean of the rear gain and the front loss
+/// (the tires' heave transient cancels), 1 %.
 /// Catches: drag applied at the wrong height (at the ground it drops the
 /// D h_cp/w term, ≈ 10 % of this transfer), load transfer missing from the
 /// dynamic loads, a tire force applied at the wheel centre instead of the
 /// contact (its moment about the contact then shifts the balance by X R/w).
 #[test]
-#[ignore = "C1: measured ΔZr 375.3 N vs 356.1 N predicted (5.4 %): not yet explained"]
-fn accelerating_machine_transfers_m_a_h_over_w_plus_the_drag_moment() {
-    let (measured, front, predicted) = transfer(&Config::default(), DRIVE);
-    let err = (measured / predicted - 1.0).abs();
-    let err_front = (front / predicted - 1.0).abs();
-    println!("relative errors: rear {err:.2e}, front {err_front:.2e}");
-    assert!(err < TOL, "rear transfer off by {err:.3e}");
-    assert!(err_front < TOL, "front transfer off by {err_front:.3e}");
+fn locked_machine_transfers_m_a_h_over_w_plus_the_drag_moment() {
+    let cfg = Config {
+        suspension: Suspension::Locked,
+        force_point: ForcePoint::Road,
+        ..Config::default()
+    };
+    let (measured, front, predicted) = transfer(&cfg, DRIVE);
+    let err = (0.5 * (measured + front) / predicted - 1.0).abs();
+    println!("relative error of the mean transfer: {err:.2e}");
+    assert!(err < TOL, "transfer off by {err:.3e}");
+}
+
+/// Reference: the free machine's pitch balance about its mass centre with
+/// the geometry it has at that instant, Zr = [W (xf − xG) + m a hG +
+/// D (h_cp + Δh) + Σ X δ* − L̇y] / (xf − xr), W = Zr + Zf, with the mass
+/// centre G from every body, the contacts and forces from the tire signals,
+/// δ* the depth of the force point below the road (the deflection δ for
+/// `UndeformedBottom`, 0 for `Road`), L̇y the central difference of the
+/// angular momentum about G (wheel spins included) and Δh the frame's rise;
+/// for both force points, within 2e-3 of the transfer (measured 2e-4).
+/// Catches: the tire forces applied at another point than configured (the
+/// two differ by X δ/w, 1.5 % of the transfer), the load transfer lost in
+/// the dynamic loads, drag at the wrong height.
+#[test]
+fn free_machine_transfer_follows_its_pitch_balance() {
+    let v = common::vehicle();
+    for force_point in [ForcePoint::UndeformedBottom, ForcePoint::Road] {
+        let cfg = Config {
+            force_point,
+            ..Config::default()
+        };
+        let mut m = common::machine(&cfg);
+        m.set_straight_running(SPEED);
+        let height0 = m.observe().height;
+        let inputs = Inputs {
+            tau_rear: DRIVE,
+            ..Inputs::default()
+        };
+        m.advance(&inputs, SETTLE - HALF).expect("settle");
+        let (u0, l0) = (m.observe().u, m.angular_momentum()[1]);
+        m.advance(&inputs, HALF).expect("run");
+        let o = m.observe();
+        let g = m.mass_centre();
+        m.advance(&inputs, HALF).expect("run");
+        let a = (m.observe().u - u0) / (2.0 * HALF);
+        let l_dot = (m.angular_momentum()[1] - l0) / (2.0 * HALF);
+        let weight = o.rear.fz_radial + o.front.fz_radial;
+        let mass = weight / v.gravity;
+        let drag = 0.5 * v.aero.air_density * v.aero.drag_area * o.u * o.u;
+        let (xr, xf, hg) = (o.rear.contact[0], o.front.contact[0], -g[2]);
+        let lever = v.aero.cp_height + (o.height - height0);
+        let below = match force_point {
+            ForcePoint::UndeformedBottom => {
+                o.rear.fx * o.rear.deflection + o.front.fx * o.front.deflection
+            }
+            ForcePoint::Road => 0.0,
+        };
+        let zr = (weight * (xf - g[0]) + mass * a * hg + drag * lever + below - l_dot) / (xf - xr);
+        let transfer = zr - v.static_loads().rear;
+        let err = (o.rear.fz_radial - zr) / transfer;
+        let (mass_split, h_split) = mass_and_height(&m);
+        let classical = (mass_split * a * h_split + drag * v.aero.cp_height + a * spin_term(&v))
+            / v.wheelbase();
+        println!(
+            "{force_point:?}: Zr {:.3} N, balance {zr:.3} N: error {err:.2e} of the transfer \
+             {transfer:.3} N; classical rigid transfer {classical:.3} N; G rose {:.2} mm",
+            o.rear.fz_radial,
+            1e3 * (hg - h_split),
+        );
+        assert!(
+            err.abs() < 2e-3,
+            "{force_point:?}: pitch balance off by {err:.3e}"
+        );
+    }
 }
 
 /// Reference: at a steady speed (drive torque = D R, no acceleration) the
