@@ -64,12 +64,12 @@ fn equivalent_machine_has_the_symbolic_weave_wobble_and_capsize() {
                 }
                 continue;
             };
-            // The eigenvalues agree when their complex distance is within
-            // REL_TOL of the symbolic eigenvalue's modulus (ABS_TOL near 0).
-            // Per part (printed), the heavily damped wobble's imaginary part
-            // differs by up to 3.9 % (10 m/s) with the calibrated vehicle,
-            // at 0.25 ms and at 0.125 ms alike: a model difference (the
-            // machine's pitch and heave on stiff tires), not integration.
+            // Each part within REL_TOL of the symbolic part (ABS_TOL where
+            // the part is near zero). The wobble's imaginary part was 3.9 %
+            // off (10 m/s) while the machine's steering head carried
+            // 0.06 kg m² more inertia than the file (raised by the split to
+            // a physical tensor); with the file's front frame holding its
+            // parts (`paper_awd.toml`) the largest part error is 1.8 %.
             let distance = (s.re - m.re).hypot(s.im - m.im);
             let modulus = s.re.hypot(s.im);
             let part = |a: f64, b: f64| 100.0 * (a - b).abs() / a.abs().max(ABS_TOL);
@@ -85,7 +85,8 @@ fn equivalent_machine_has_the_symbolic_weave_wobble_and_capsize() {
                 part(s.im, m.im),
             );
             println!("{line}");
-            if distance > (REL_TOL * modulus).max(ABS_TOL) {
+            let off = |a: f64, b: f64| (a - b).abs() > (REL_TOL * a.abs()).max(ABS_TOL);
+            if off(s.re, m.re) || off(s.im, m.im) {
                 failures.push(line);
             }
         }

@@ -36,9 +36,13 @@ fn a_raised_remainder_inertia_is_reported_with_its_amounts() {
     let text = std::fs::read_to_string(fixture("vehicles/paper_awd.toml"))
         .unwrap()
         .replace(
-            "inertia = { xx = 3.2, yy = 3.5, zz = 0.5 }",
+            "inertia = { xx = 3.24, yy = 3.58, zz = 0.58, xz = -0.03 }",
             "inertia = { xx = 1.2338, yy = 1.2, zz = 0.442 }",
         );
+    assert!(
+        text.contains("xx = 1.2338"),
+        "the fixture's front inertia line moved"
+    );
     let v = Vehicle::from_toml_str(&text, Path::new("small_front.toml")).unwrap();
     let m = Manoeuvre::from_file(fixture("manoeuvres/minor_steer_torque.toml")).unwrap();
     let plant = MultibodyPlant::new(&v, &multibody::Config::default(), &m.initial).unwrap();
@@ -101,7 +105,7 @@ fn a_frame_that_holds_its_parts_gives_no_warning() {
     let text = std::fs::read_to_string(fixture("vehicles/paper_awd.toml"))
         .unwrap()
         .replace(
-            "inertia = { xx = 3.2, yy = 3.5, zz = 0.5 }",
+            "inertia = { xx = 3.24, yy = 3.58, zz = 0.58, xz = -0.03 }",
             "inertia = { xx = 4.0, yy = 4.5, zz = 1.5 }",
         );
     let v = Vehicle::from_toml_str(&text, Path::new("roomy.toml")).unwrap();
