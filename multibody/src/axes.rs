@@ -8,6 +8,11 @@
 
 use rapier3d_f64::math::{Matrix, Vector};
 
+/// A 3-vector as plain data, paper axes unless said otherwise [any unit].
+pub type V3 = [f64; 3];
+/// A 3×3 tensor as plain data, row-major, paper axes [any unit].
+pub type M3 = [[f64; 3]; 3];
+
 /// A paper-axes vector (x forward, y right, z down) in engine axes [same unit].
 #[inline]
 pub fn to_engine(p: [f64; 3]) -> Vector {

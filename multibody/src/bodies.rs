@@ -21,14 +21,45 @@
 //! inertia added is reported as that frame's `excess`: the multibody frame
 //! is the vehicle's frame plus `excess`, nothing else changes.
 
+use nalgebra::{Matrix3, Vector3};
 use vehicle::Vehicle;
 use vehicle::multibody_spec::MultibodySpec;
 
+use crate::axes::{M3, V3};
 use crate::error::BuildError;
 use crate::layout::Layout;
-use crate::linalg::{
-    M3, V3, add, diag, madd, mscale, msub, parallel_axis, rot_y, rotate_tensor, scale, sub,
-};
+
+/// The algebra of this module is nalgebra's; the parts keep plain arrays
+/// (what the vehicle file and the reports carry). Row-major arrays are the
+/// transposes of nalgebra's column arrays.
+fn mat(a: M3) -> Matrix3<f64> {
+    Matrix3::from(a).transpose()
+}
+
+fn rows(m: Matrix3<f64>) -> M3 {
+    m.transpose().into()
+}
+
+/// Parallel-axis term m (|d|² E − d dᵀ) of a point mass m at offset d [kg m²].
+fn parallel_axis(m: f64, d: Vector3<f64>) -> Matrix3<f64> {
+    (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * m
+}
+
+/// The rotation about y by `angle` (paper Ry, x̂ → (cos, 0, −sin)).
+fn rot_y(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+/// R A Rᵀ: a tensor given in axes whose directions are R's columns, in the reference axes.
+fn rotate_tensor(r: Matrix3<f64>, a: M3) -> M3 {
+    rows(r * mat(a) * r.transpose())
+}
+
+/// diag(x, y, z).
+fn diag(x: f64, y: f64, z: f64) -> M3 {
+    rows(Matrix3::from_diagonal(&Vector3::new(x, y, z)))
+}
 
 /// Smallest principal moment a remainder body is given when the vehicle's
 /// frame inertia cannot contain its parts [kg m²].
@@ -74,22 +105,19 @@ pub struct Split {
 /// Mass, mass centre and inertia about that centre of a set of parts.
 pub fn combine(parts: &[Part]) -> Part {
     let mass: f64 = parts.iter().map(|p| p.mass).sum();
-    let mut moment = [0.0; 3];
+    let mut moment = Vector3::zeros();
     for p in parts {
-        moment = add(moment, scale(p.centre, p.mass));
+        moment += Vector3::from(p.centre) * p.mass;
     }
-    let centre = scale(moment, 1.0 / mass);
-    let mut inertia = [[0.0; 3]; 3];
+    let centre = moment * (1.0 / mass);
+    let mut inertia = Matrix3::zeros();
     for p in parts {
-        inertia = madd(
-            inertia,
-            madd(p.inertia, parallel_axis(p.mass, sub(p.centre, centre))),
-        );
+        inertia += mat(p.inertia) + parallel_axis(p.mass, Vector3::from(p.centre) - centre);
     }
     Part {
         mass,
-        centre,
-        inertia,
+        centre: centre.into(),
+        inertia: rows(inertia),
     }
 }
 
@@ -104,40 +132,37 @@ fn remainder(total: Part, parts: &[Part], body: &str) -> Result<(Part, M3), Buil
             detail: format!("its parts weigh {taken} kg, the frame {} kg", total.mass),
         });
     }
-    let mut moment = scale(total.centre, total.mass);
+    let total_centre = Vector3::from(total.centre);
+    let mut moment = total_centre * total.mass;
     for p in parts {
-        moment = sub(moment, scale(p.centre, p.mass));
+        moment -= Vector3::from(p.centre) * p.mass;
     }
-    let centre = scale(moment, 1.0 / mass);
-    let mut inertia = total.inertia;
+    let centre = moment * (1.0 / mass);
+    let mut inertia = mat(total.inertia);
     for p in parts {
-        inertia = msub(
-            inertia,
-            madd(
-                p.inertia,
-                parallel_axis(p.mass, sub(p.centre, total.centre)),
-            ),
-        );
+        inertia -= mat(p.inertia) + parallel_axis(p.mass, Vector3::from(p.centre) - total_centre);
     }
-    inertia = msub(inertia, parallel_axis(mass, sub(centre, total.centre)));
+    inertia -= parallel_axis(mass, centre - total_centre);
     let valid = make_physical(inertia);
-    let excess = msub(valid, inertia);
+    let excess = valid - inertia;
     Ok((
         Part {
             mass,
-            centre,
-            inertia: valid,
+            centre: centre.into(),
+            inertia: rows(valid),
         },
-        excess,
+        rows(excess),
     ))
 }
 
 /// The nearest physical inertia tensor above `m`: principal moments raised to
 /// at least [`MIN_PRINCIPAL_INERTIA`] and to the triangle inequality.
-fn make_physical(m: M3) -> M3 {
+fn make_physical(m: Matrix3<f64>) -> Matrix3<f64> {
     use rapier3d_f64::math::{MatExt, Matrix, Vector};
-    let mat = Matrix::from_cols(Vector::from(m[0]), Vector::from(m[1]), Vector::from(m[2]));
-    let eig = mat.symmetric_eigen();
+    // glam's columns are the tensor's rows (as the row-major arrays were
+    // read before): the same bits reach the eigensolver.
+    let row = |i: usize| Vector::new(m[(i, 0)], m[(i, 1)], m[(i, 2)]);
+    let eig = Matrix::from_cols(row(0), row(1), row(2)).symmetric_eigen();
     let mut p = eig.eigenvalues.to_array();
     let valid = |p: &[f64; 3]| {
         p.iter().all(|&x| x >= MIN_PRINCIPAL_INERTIA)
@@ -160,21 +185,10 @@ fn make_physical(m: M3) -> M3 {
         p[order[1]] += gap / 2.0;
     }
     let v = eig.eigenvectors;
-    let cols = [v.x_axis, v.y_axis, v.z_axis];
-    let mut r = [[0.0; 3]; 3];
-    for (k, col) in cols.iter().enumerate() {
-        let c = col.to_array();
-        r = madd(r, mscale(outer(c, c), p[k]));
-    }
-    r
-}
-
-fn outer(a: V3, b: V3) -> M3 {
-    let mut r = [[0.0; 3]; 3];
-    for (i, row) in r.iter_mut().enumerate() {
-        for (j, x) in row.iter_mut().enumerate() {
-            *x = a[i] * b[j];
-        }
+    let mut r = Matrix3::zeros();
+    for (k, col) in [v.x_axis, v.y_axis, v.z_axis].iter().enumerate() {
+        let c = Vector3::from(col.to_array());
+        r += c * c.transpose() * p[k];
     }
     r
 }
@@ -295,7 +309,7 @@ impl Split {
         .filter(|(.., excess)| excess.iter().flatten().any(|&x| x != 0.0))
         .map(|(body, frame, part, excess)| {
             let after = principal(&part.inertia);
-            let before = principal(&msub(part.inertia, *excess));
+            let before = principal(&rows(mat(part.inertia) - mat(*excess)));
             let trace: f64 = (0..3).map(|i| excess[i][i]).sum();
             format!(
                 "multibody: the {body}'s principal moments ({}, {}, {}) kg m² were raised to ({}, {}, {}) kg m² \

@@ -110,10 +110,10 @@ pub fn stable_step(k: f64, vx_abs: f64, m: f64) -> f64 {
 
 /// Slip stiffnesses (∂Fx/∂λ [N], ∂Fy/∂tan α [N]) of a tire at its current
 /// slips, by central differences of the tire law in force.
-fn slip_stiffness(
+pub(crate) fn slip_stiffness(
     law: crate::config::TireLaw,
-    ts: &crate::machine::TireSetup,
-    e: &crate::machine::WheelEval,
+    ts: &crate::wheel::TireSetup,
+    e: &crate::wheel::WheelEval,
 ) -> (f64, f64) {
     let at = |dl: f64, dt: f64| {
         let slip = vehicle::tire::Slip {
@@ -135,48 +135,6 @@ fn slip_stiffness(
     let kx = (at(d, 0.0).x - at(-d, 0.0).x) / (2.0 * d);
     let ky = (at(0.0, d).y - at(0.0, -d).y) / (2.0 * d);
     (kx, ky)
-}
-
-impl crate::Machine {
-    /// Steps for an interval `dt` [s] that keep every tire's slip damper
-    /// within [`STIFFNESS_STEP_SAFETY`]: at least `n` (the `dt_s` rule), at
-    /// most `n` × [`MAX_STIFFNESS_SUBSTEPS`]. Applies with steady slips
-    /// (relaxation off, as in the equivalence configuration); the relaxed
-    /// slip states are integrated exactly.
-    pub(crate) fn stiffness_substeps(&self, dt: f64, n: usize) -> usize {
-        let c = &self.config;
-        if !c.stiffness_substeps || !c.tires_enabled || c.relaxation {
-            return n;
-        }
-        let mut h = f64::INFINITY;
-        for w in vehicle::WheelId::BOTH {
-            let i = w as usize;
-            let e = self.wheel(w);
-            if e.load <= 0.0 {
-                continue;
-            }
-            let ts = &self.tires[i];
-            let part = match w {
-                vehicle::WheelId::Rear => &self.split.rear_wheel,
-                vehicle::WheelId::Front => &self.split.front_wheel,
-            };
-            let (kx, ky) = slip_stiffness(c.tire_law, ts, &e);
-            let v = e.kinematics.vx.abs().max(crate::slip::MIN_SLIP_SPEED_MPS);
-            // Slip velocity R θ̇ on the spin inertia: mass I/R²; laterally
-            // the wheel's own mass bounds the effective mass from below.
-            let spin_mass = part.inertia[1][1] / (ts.radius * ts.radius);
-            h = h
-                .min(stable_step(kx, v, spin_mass))
-                .min(stable_step(ky, v, part.mass));
-        }
-        let need = (dt / h).ceil();
-        if need.is_finite() && need >= 1.0 {
-            let cap = n.saturating_mul(MAX_STIFFNESS_SUBSTEPS);
-            (need.min(cap as f64) as usize).max(n)
-        } else {
-            n
-        }
-    }
 }
 
 #[cfg(test)]

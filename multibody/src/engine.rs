@@ -5,7 +5,7 @@
 //! Public so that the physics checks can build small rigs (a gyroscope) on
 //! exactly the integration settings the machine uses.
 
-use rapier3d_f64::math::{Matrix, Vector};
+use rapier3d_f64::math::{Matrix, Rotation, Vector};
 use rapier3d_f64::prelude::{
     BroadPhaseBvh, CCDSolver, ColliderSet, GenericJoint, ImpulseJointSet, IntegrationParameters,
     IslandManager, MassProperties, MultibodyJointHandle, MultibodyJointSet, NarrowPhase,
@@ -56,8 +56,8 @@ pub enum FrameError {
 pub fn principal_frame(
     mass: f64,
     inertia: Matrix,
-) -> Result<([f64; 3], rapier3d_f64::na::UnitQuaternion<f64>), FrameError> {
-    use rapier3d_f64::na;
+) -> Result<([f64; 3], nalgebra::UnitQuaternion<f64>), FrameError> {
+    use nalgebra as na;
     let c = inertia.to_cols_array();
     if !mass.is_finite() || c.iter().any(|x| !x.is_finite()) {
         return Err(FrameError::NotFinite { mass });
@@ -100,7 +100,7 @@ pub fn principal_frame(
 pub fn mass_properties(mass: f64, inertia: Matrix) -> MassProperties {
     let (p, rot) = principal_frame(mass, inertia).unwrap_or_else(|_| {
         let d = [inertia.x_axis.x, inertia.y_axis.y, inertia.z_axis.z];
-        (d, rapier3d_f64::na::UnitQuaternion::identity())
+        (d, nalgebra::UnitQuaternion::identity())
     });
     let q = rot.quaternion();
     let rotation = rapier3d_f64::math::Rotation::from_xyzw(q.i, q.j, q.k, q.w);
@@ -110,6 +110,19 @@ pub fn mass_properties(mass: f64, inertia: Matrix) -> MassProperties {
         Vector::new(p[0].max(0.0), p[1].max(0.0), p[2].max(0.0)),
         rotation,
     )
+}
+
+/// Pose and velocity of one body, engine axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BodyState {
+    /// Mass-centre position [m].
+    pub position: Vector,
+    /// Orientation from build axes [-].
+    pub rotation: Rotation,
+    /// Mass-centre velocity [m/s].
+    pub linvel: Vector,
+    /// Angular velocity [rad/s].
+    pub angvel: Vector,
 }
 
 /// Everything of the world that evolves; cloning it is a snapshot.

@@ -23,11 +23,11 @@ use rapier3d_f64::prelude::{
     RevoluteJointBuilder, RigidBodyHandle,
 };
 
+use crate::axes::V3;
 use crate::axes::{tensor_to_engine, to_engine};
 use crate::bodies::{Part, Split};
 use crate::engine::Engine;
 use crate::layout::Layout;
-use crate::linalg::V3;
 use crate::suspension::Suspensions;
 
 /// Spatial index of a joint's free rotation (revolute: about the joint axis).

@@ -10,7 +10,9 @@
 use vehicle::Vehicle;
 use vehicle::multibody_spec::MultibodySpec;
 
-use crate::linalg::{V3, add, scale, sub};
+use nalgebra::Vector3;
+
+use crate::axes::V3;
 
 /// Static positions [m] (paper axes, relative to A) and directions [-].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,11 +69,11 @@ impl Layout {
         let rise = sw.pivot_height - (g.rear_radius - deflection[0]);
         let lever = (sw.length * sw.length - rise * rise).sqrt();
         let pivot = [-g.b + lever, 0.0, -sw.pivot_height];
-        let swingarm_centre = add(pivot, scale(sub(rear_axle, pivot), sw.mass_centre_fraction));
-        let slider_centre = sub(
-            front_axle,
-            scale(steer_axis_down, spec.fork.slider_mass_centre_above_axle),
-        );
+        let n = Vector3::from;
+        let swingarm_centre: V3 =
+            (n(pivot) + (n(rear_axle) - n(pivot)) * sw.mass_centre_fraction).into();
+        let slider_centre: V3 =
+            (n(front_axle) - n(steer_axis_down) * spec.fork.slider_mass_centre_above_axle).into();
         Self {
             caster: g.caster,
             gr: [0.0, 0.0, -g.h],

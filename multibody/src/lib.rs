@@ -33,6 +33,7 @@
 #![warn(missing_docs)]
 
 pub mod actuation;
+mod attitude;
 pub mod axes;
 pub mod bodies;
 pub mod chatter;
@@ -40,17 +41,19 @@ pub mod config;
 pub mod contact;
 pub mod engine;
 pub mod error;
+mod forces;
 pub mod joints;
 pub mod layout;
-pub mod linalg;
 pub mod machine;
 pub mod modes;
 pub mod observe;
 pub mod probe;
 pub mod road;
 pub mod slip;
+mod step;
 pub mod suspension;
 pub mod tire;
+mod wheel;
 
 pub use actuation::Inputs;
 pub use config::{Config, Suspension, TireLaw, TireLoads};

@@ -1,26 +1,30 @@
-//! The machine: build, set a state, advance, and the failure checks.
+//! The machine: build it, set and read its state. Stepping lives in
+//! [`crate::step`], the applied forces in [`crate::forces`], one tire's
+//! evaluation in [`crate::wheel`], the observation in [`crate::observe`]
+//! (which reads the machine through its [`View`]).
 
-use rapier3d_f64::math::{Matrix, Rotation, Vector};
+use rapier3d_f64::math::{Matrix, Vector};
 use rapier3d_f64::prelude::RigidBodyHandle;
-use vehicle::pacmc::CombinedSlip;
-use vehicle::tire::{Slip, TireForces};
-use vehicle::{TireParams, Vehicle, WheelId};
+use vehicle::{Vehicle, WheelId};
 
-use crate::actuation::{Inputs, drag, force_pair, torque_pair};
-use crate::axes::{tensor_to_engine, to_engine, to_paper};
+use crate::actuation::Inputs;
+use crate::axes::{tensor_to_engine, to_engine};
 use crate::bodies::{Split, split};
 use crate::config::{
-    Config, EQUIVALENT_RADIAL_DAMPING_RATIO, EQUIVALENT_RADIAL_STIFFNESS_SCALE, Suspension,
-    TireLaw, TireLoads,
+    Config, EQUIVALENT_RADIAL_DAMPING_RATIO, EQUIVALENT_RADIAL_STIFFNESS_SCALE, Suspension, TireLaw,
 };
-use crate::contact::{Contact, locate};
-use crate::engine::Engine;
-use crate::error::{BuildError, Failure};
+use crate::engine::{BodyState, Engine};
+use crate::error::BuildError;
 use crate::joints::{Dof, Rig, build};
 use crate::layout::Layout;
+use crate::observe::{
+    BodyMass, Constants, DragSetup, Energy, Joints, Observation, View, angular_momentum, energy,
+    observe,
+};
 use crate::road::Ground;
-use crate::slip::{Kinematics, SlipState, relax, steady};
+use crate::slip::{SlipState, steady};
 use crate::suspension::{Suspensions, suspensions};
+use crate::wheel::{TireSetup, Touch, WheelEval, evaluate, touch};
 
 /// Largest body speed before a run counts as diverged [m/s].
 pub const DIVERGENCE_SPEED_MPS: f64 = 300.0;
@@ -28,44 +32,6 @@ pub const DIVERGENCE_SPEED_MPS: f64 = 300.0;
 pub const DIVERGENCE_RATE_RADPS: f64 = 2000.0;
 /// Compression within this of the travel counts as bottomed [m].
 pub const BOTTOMING_MARGIN_M: f64 = 1e-4;
-
-/// Pose and velocity of one body, engine axes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct BodyState {
-    pub position: Vector,
-    pub rotation: Rotation,
-    pub linvel: Vector,
-    pub angvel: Vector,
-}
-
-/// Tire data of one wheel as the machine uses it.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct TireSetup {
-    pub params: TireParams,
-    pub combined: CombinedSlip,
-    pub radius: f64,
-    pub crown: f64,
-    pub radial_stiffness: f64,
-    pub radial_damping: f64,
-    pub relaxation: (f64, f64),
-    pub static_load: f64,
-}
-
-/// Everything computed at one tire for the current state.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct WheelEval {
-    pub contact: Contact,
-    pub kinematics: Kinematics,
-    /// Radial spring-damper force, ≥ 0 [N].
-    pub radial_force: f64,
-    /// Load given to the tire law [N].
-    pub load: f64,
-    pub slip: SlipState,
-    pub forces: TireForces<f64>,
-    pub mu: f64,
-    /// Spin rate relative to the wheel's carrier θ̇ [rad/s].
-    pub spin_rate: f64,
-}
 
 /// The multibody motorcycle.
 pub struct Machine {
@@ -87,16 +53,6 @@ pub struct Machine {
     pub(crate) external_torque: Vector,
     /// Sign-alternation counters of the tire forces.
     pub(crate) chatter: crate::chatter::Detector,
-}
-
-/// State that a failing interval rolls back.
-struct Snapshot {
-    sets: crate::engine::Sets,
-    t: f64,
-    slips: [SlipState; 2],
-    airborne: [f64; 2],
-    inputs: Inputs,
-    chatter: crate::chatter::Detector,
 }
 
 fn config_error(field: &str, value: f64, rule: &str) -> BuildError {
@@ -407,81 +363,28 @@ impl Machine {
         }
     }
 
+    /// The contact of tire `w` at the current state, before the tire law.
+    pub(crate) fn touch(&self, w: WheelId) -> Touch {
+        let (wheel, spin_dof) = match w {
+            WheelId::Rear => (self.rig.rear_wheel, self.rig.rear_spin),
+            WheelId::Front => (self.rig.front_wheel, self.rig.front_spin),
+        };
+        let b = self.body(wheel);
+        let ts = &self.tires[w as usize];
+        touch(&self.ground, &self.config, ts, &b, self.rate(spin_dof))
+    }
+
     /// Evaluate one tire at the current state, with the relaxed slips it
     /// carries (or, without relaxation, the steady slips of its kinematics).
     pub(crate) fn wheel(&self, w: WheelId) -> WheelEval {
         let i = w as usize;
-        let relaxed = self.config.relaxation.then_some(self.slips[i]);
-        self.wheel_with(w, relaxed)
-    }
-
-    /// Evaluate one tire at the current state with relaxed slips `relaxed`
-    /// (None: the steady slips of its kinematics).
-    pub(crate) fn wheel_with(&self, w: WheelId, relaxed: Option<SlipState>) -> WheelEval {
-        let (wheel, spin_dof, i) = match w {
-            WheelId::Rear => (self.rig.rear_wheel, self.rig.rear_spin, 0),
-            WheelId::Front => (self.rig.front_wheel, self.rig.front_spin, 1),
-        };
-        let ts = &self.tires[i];
-        let b = self.body(wheel);
-        let right = b.rotation * to_engine([0.0, 1.0, 0.0]);
-        let contact = locate(&self.ground, b.position, right, ts.radius, ts.crown);
-        let spin_rate = self.rate(spin_dof);
-        // Tread material at P, and the geometric contact point P (which
-        // moves with the wheel centre and the axle's direction, not the spin).
-        let tread = b.linvel + b.angvel.cross(contact.point - b.position);
-        let carrier_rate = b.angvel - right * b.angvel.dot(right);
-        let crown_arm = contact.point + contact.normal * ts.crown - b.position;
-        let point_vel = b.linvel + carrier_rate.cross(crown_arm);
-        let kinematics = Kinematics {
-            vx: point_vel.dot(contact.heading),
-            vsx: tread.dot(contact.heading),
-            vsy: tread.dot(contact.lateral),
-        };
-        let in_contact = self.config.tires_enabled && contact.penetration > 0.0;
-        let damping = if self.config.dampers {
-            ts.radial_damping
+        let t = self.touch(w);
+        let slip = if self.config.relaxation {
+            self.slips[i]
         } else {
-            0.0
+            steady(&t.kinematics)
         };
-        let radial_force = if in_contact {
-            let rate = -point_vel.dot(contact.normal);
-            (ts.radial_stiffness * contact.penetration + damping * rate).max(0.0)
-        } else {
-            0.0
-        };
-        let load = match (self.config.tire_loads, in_contact) {
-            (_, false) => 0.0,
-            (TireLoads::Dynamic, true) => radial_force,
-            (TireLoads::Static, true) => ts.static_load,
-        };
-        let slip = relaxed.unwrap_or_else(|| steady(&kinematics));
-        let p = to_paper(contact.road_point);
-        let mu = self.config.road.friction_scale(p[0], p[1]);
-        let tire_slip = Slip {
-            lambda: slip.lambda,
-            alpha: slip.tan_alpha.atan(),
-            camber: contact.camber,
-        };
-        let forces = crate::tire::evaluate(
-            self.config.tire_law,
-            &ts.params,
-            &ts.combined,
-            ts.radius,
-            load,
-            &tire_slip,
-            mu,
-        );
-        WheelEval {
-            contact,
-            kinematics,
-            radial_force,
-            load,
-            slip,
-            forces,
-            mu,
-            spin_rate,
-        }
+        evaluate(&self.config, &self.tires[i], &t, slip)
     }
 
     /// Fork compression x [m] and its rate [m/s] (static sag when locked).
@@ -502,227 +405,6 @@ impl Machine {
             None => (self.susp.swingarm.sag, 0.0),
         }
     }
-
-    pub(crate) fn apply_forces(&mut self, inputs: &Inputs, wheels: &[WheelEval; 2]) {
-        let main = self.body(self.rig.main_frame);
-        let head = self.body(self.rig.steering_head);
-        let sliders = self.body(self.rig.sliders);
-        let swingarm = self.body(self.rig.swingarm);
-        let fork = self.fork_state();
-        let swing = self.swingarm_state();
-        let steer_rate = self.rate(self.rig.steer);
-        let damped = self.config.dampers;
-        let rig = self.rig;
-        let bodies = &mut self.engine.sets.bodies;
-        for h in [
-            Some(rig.main_frame),
-            rig.rider,
-            Some(rig.swingarm),
-            Some(rig.rear_wheel),
-            rig.flywheel,
-            Some(rig.steering_head),
-            Some(rig.sliders),
-            Some(rig.front_wheel),
-        ]
-        .into_iter()
-        .flatten()
-        {
-            bodies[h].reset_forces(false);
-            bodies[h].reset_torques(false);
-        }
-        // Tires: forces at P, moments about the tire axes, on the wheel.
-        for (w, e) in [rig.rear_wheel, rig.front_wheel].into_iter().zip(wheels) {
-            let c = &e.contact;
-            let f = c.heading * e.forces.x + c.lateral * e.forces.y + c.normal * e.radial_force;
-            let m = c.heading * e.forces.mx - c.normal * e.forces.mz;
-            bodies[w].add_force_at_point(f, c.point, false);
-            bodies[w].add_torque(m, false);
-        }
-        // Rider torques: drive pairs about the axles, steering pair about the axis.
-        let right_sw = swingarm.rotation * to_engine([0.0, 1.0, 0.0]);
-        let right_sl = sliders.rotation * to_engine([0.0, 1.0, 0.0]);
-        let axis = main.rotation * to_engine(self.layout.steer_axis_down);
-        torque_pair(
-            bodies,
-            rig.rear_wheel,
-            rig.swingarm,
-            -right_sw * inputs.tau_rear,
-        );
-        torque_pair(
-            bodies,
-            rig.front_wheel,
-            rig.sliders,
-            -right_sl * inputs.tau_front,
-        );
-        let damper = if damped {
-            self.vehicle.steering.damper * steer_rate
-        } else {
-            0.0
-        };
-        torque_pair(
-            bodies,
-            rig.steering_head,
-            rig.main_frame,
-            axis * (inputs.tau_steer - damper),
-        );
-        // Suspensions.
-        if rig.fork_dof.is_some() {
-            let up = head.rotation * to_engine(self.layout.steer_axis_down) * -1.0;
-            let f = self.susp.fork.force(fork.0, fork.1, damped);
-            force_pair(
-                bodies,
-                rig.sliders,
-                rig.steering_head,
-                -up * f,
-                sliders.position,
-            );
-        }
-        if rig.swingarm_dof.is_some() {
-            let left = main.rotation * to_engine([0.0, -1.0, 0.0]);
-            let t = self.susp.swingarm.force(swing.0, swing.1, damped) * self.susp.lever;
-            torque_pair(bodies, rig.swingarm, rig.main_frame, -left * t);
-        }
-        // Drag at the centre of pressure (a point of the main frame).
-        if self.config.aero {
-            let a = &self.vehicle.aero;
-            let cp = main.position
-                + main.rotation
-                    * (to_engine(self.layout.centre_of_pressure)
-                        - to_engine(self.split.main_frame.centre));
-            let v = main.linvel + main.angvel.cross(cp - main.position);
-            let f = drag(a.air_density, a.drag_area, v);
-            let at = if self.config.drag_at_ground {
-                self.ground.probe(cp).point
-            } else {
-                cp
-            };
-            bodies[rig.main_frame].add_force_at_point(f, at, false);
-        }
-        if self.external_torque != Vector::ZERO {
-            bodies[rig.main_frame].add_torque(self.external_torque, false);
-        }
-    }
-
-    /// Integrate over `dt` [s] with `inputs` held, in steps of at most
-    /// `config.dt_s`. On failure the machine is left as it was before this
-    /// interval and the failure names the time of the failing step.
-    pub fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), Failure> {
-        if dt.is_nan() || dt <= 0.0 {
-            return Ok(());
-        }
-        let n = (dt / self.config.dt_s - 1e-9).ceil().max(1.0) as usize;
-        let n = n.max(self.stiffness_substeps(dt, n));
-        let h = dt / n as f64;
-        let snapshot = Snapshot {
-            sets: self.engine.sets.clone(),
-            t: self.t,
-            slips: self.slips,
-            airborne: self.airborne,
-            inputs: self.inputs,
-            chatter: self.chatter,
-        };
-        self.inputs = *inputs;
-        for _ in 0..n {
-            if let Err(f) = self.step(inputs, h) {
-                self.engine.sets = snapshot.sets;
-                self.t = snapshot.t;
-                self.slips = snapshot.slips;
-                self.airborne = snapshot.airborne;
-                self.inputs = snapshot.inputs;
-                self.chatter = snapshot.chatter;
-                return Err(f);
-            }
-        }
-        Ok(())
-    }
-
-    fn step(&mut self, inputs: &Inputs, h: f64) -> Result<(), Failure> {
-        // Relaxed slips advance first with the current contact velocities
-        // and the forces use the advanced state: a lagging state would act
-        // as a negative damper (−k h) on the tread spring at low speed.
-        let wheels = if self.config.relaxation {
-            WheelId::BOTH.map(|w| {
-                let i = w as usize;
-                let now = self.wheel_with(w, Some(self.slips[i]));
-                let next = relax(self.slips[i], &now.kinematics, self.tires[i].relaxation, h);
-                self.slips[i] = next;
-                self.wheel_with(w, Some(next))
-            })
-        } else {
-            WheelId::BOTH.map(|w| self.wheel(w))
-        };
-        let t_end = self.t + h;
-        if self.config.tires_enabled {
-            for (i, (w, e)) in WheelId::BOTH.iter().zip(&wheels).enumerate() {
-                let name = if *w == WheelId::Rear { "rear" } else { "front" };
-                if e.forces.sigma > self.tires[i].params.slip_limit {
-                    return Err(Failure::TireLost {
-                        t_s: t_end,
-                        wheel: name.into(),
-                        sigma: e.forces.sigma,
-                    });
-                }
-                if let Some(c) = self.chatter.push(i, e.forces.x, e.forces.y, e.load) {
-                    return Err(Failure::Chatter {
-                        t_s: t_end,
-                        wheel: name.into(),
-                        force: c.name().into(),
-                    });
-                }
-                if e.contact.penetration > 0.0 {
-                    self.airborne[i] = 0.0;
-                } else {
-                    self.airborne[i] += h;
-                    if self.airborne[i] > self.config.airborne_limit_s {
-                        return Err(Failure::WheelLeftRoad {
-                            t_s: t_end,
-                            wheel: name.into(),
-                            airborne_s: self.airborne[i],
-                        });
-                    }
-                }
-            }
-        }
-        self.apply_forces(inputs, &wheels);
-        self.engine.step(h);
-        self.t = t_end;
-        self.check(t_end)
-    }
-
-    fn check(&self, t_s: f64) -> Result<(), Failure> {
-        for &(h, _, _) in &self.inertias {
-            let b = self.body(h);
-            let finite = b.position.is_finite() && b.linvel.is_finite() && b.angvel.is_finite();
-            if !finite
-                || b.linvel.length() > DIVERGENCE_SPEED_MPS
-                || b.angvel.length() > DIVERGENCE_RATE_RADPS
-            {
-                return Err(Failure::Diverged { t_s });
-            }
-        }
-        if self.config.tires_enabled {
-            let roll = crate::observe::roll_of(self.body(self.rig.main_frame).rotation);
-            if roll.abs() > self.config.capsize_roll_rad {
-                return Err(Failure::Capsized {
-                    t_s,
-                    roll_rad: roll,
-                });
-            }
-        }
-        for (name, (x, _), law) in [
-            ("fork", self.fork_state(), self.susp.fork),
-            ("swingarm", self.swingarm_state(), self.susp.swingarm),
-        ] {
-            if self.config.suspension == Suspension::Free && x >= law.travel - BOTTOMING_MARGIN_M {
-                return Err(Failure::SuspensionBottomed {
-                    t_s,
-                    suspension: name.into(),
-                    travel_m: law.travel,
-                });
-            }
-        }
-        Ok(())
-    }
 }
 
 impl Machine {
@@ -741,5 +423,92 @@ impl Machine {
                 ((mp.mass() - m).abs(), d)
             })
             .collect()
+    }
+}
+
+impl Machine {
+    /// Everything observable now, under the last inputs.
+    pub fn observe(&self) -> Observation {
+        observe(self)
+    }
+
+    /// Mechanical energy now [J].
+    pub fn energy(&self) -> Energy {
+        energy(self)
+    }
+
+    /// Total angular momentum about the machine's mass centre, paper axes [N m s].
+    pub fn angular_momentum(&self) -> [f64; 3] {
+        angular_momentum(self)
+    }
+}
+
+impl View for Machine {
+    fn time(&self) -> f64 {
+        self.t
+    }
+
+    fn inputs(&self) -> Inputs {
+        self.inputs
+    }
+
+    fn main_frame(&self) -> BodyState {
+        self.body(self.rig.main_frame)
+    }
+
+    fn masses(&self) -> Vec<BodyMass> {
+        let r = &self.rig;
+        let rear = [
+            Some(r.main_frame),
+            r.rider,
+            Some(r.swingarm),
+            Some(r.rear_wheel),
+            r.flywheel,
+        ];
+        self.inertias
+            .iter()
+            .map(|&(h, mass, inertia)| BodyMass {
+                state: self.body(h),
+                mass,
+                inertia,
+                rear_frame: rear.contains(&Some(h)),
+            })
+            .collect()
+    }
+
+    fn wheels(&self) -> [WheelEval; 2] {
+        WheelId::BOTH.map(|w| self.wheel(w))
+    }
+
+    fn joints(&self) -> Joints {
+        Joints {
+            steer: self.coord(self.rig.steer),
+            steer_rate: self.rate(self.rig.steer),
+            fork_travel: self.fork_state().0,
+            swingarm_travel: self.swingarm_state().0,
+            flywheel_rate: self.rig.flywheel_dof.map_or(0.0, |d| self.rate(d)),
+        }
+    }
+
+    fn constants(&self) -> Constants {
+        let c = &self.config;
+        Constants {
+            h: self.vehicle.geometry.h,
+            gravity: -self.engine.gravity.z,
+            drag: c.aero.then(|| DragSetup {
+                air_density: self.vehicle.aero.air_density,
+                drag_area: self.vehicle.aero.drag_area,
+                centre_of_pressure: to_engine(self.layout.centre_of_pressure)
+                    - to_engine(self.split.main_frame.centre),
+            }),
+            springs: (c.suspension == Suspension::Free)
+                .then_some((self.susp.fork, self.susp.swingarm)),
+            tires: c.tires_enabled.then(|| {
+                [
+                    self.tires[0].radial_stiffness,
+                    self.tires[1].radial_stiffness,
+                ]
+            }),
+        }
     }
 }

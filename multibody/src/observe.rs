@@ -1,13 +1,20 @@
 //! What the machine shows: signals named like the symbolic model's
 //! `Observation` (paper axes and signs), plus the multibody's extras;
 //! energy and angular momentum for the conservation checks.
+//!
+//! It reads a machine only through [`View`], a narrow read-only interface
+//! (bodies, tires, joint coordinates, the constants it needs), so that it
+//! does not depend on how the machine is built or stepped.
 
-use rapier3d_f64::math::{Rotation, Vector};
+use rapier3d_f64::math::{Matrix, Vector};
 use serde::{Deserialize, Serialize};
-use vehicle::WheelId;
 
-use crate::axes::{UP, to_engine, to_paper};
-use crate::machine::{Machine, WheelEval};
+use crate::actuation::{Inputs, drag};
+use crate::attitude::{attitude, attitude_rates};
+use crate::axes::{UP, to_paper};
+use crate::engine::BodyState;
+use crate::suspension::Law;
+use crate::wheel::WheelEval;
 
 /// Per-wheel signals of one instant (paper axes and signs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -122,54 +129,6 @@ impl Energy {
     }
 }
 
-/// Paper rotation matrix (columns: body axes in paper world axes) of an
-/// engine rotation whose body axes coincide with the world's at build.
-fn paper_matrix(r: Rotation) -> [[f64; 3]; 3] {
-    let cols = [
-        to_paper(r * to_engine([1.0, 0.0, 0.0])),
-        to_paper(r * to_engine([0.0, 1.0, 0.0])),
-        to_paper(r * to_engine([0.0, 0.0, 1.0])),
-    ];
-    let mut m = [[0.0; 3]; 3];
-    for (j, c) in cols.iter().enumerate() {
-        for i in 0..3 {
-            m[i][j] = c[i];
-        }
-    }
-    m
-}
-
-/// Yaw ψ, roll φ, pitch μ of R = Rz(ψ) Rx(φ) Ry(μ) (paper axes) [rad].
-pub(crate) fn attitude(r: Rotation) -> (f64, f64, f64) {
-    let m = paper_matrix(r);
-    let roll = m[2][1].clamp(-1.0, 1.0).asin();
-    let yaw = (-m[0][1]).atan2(m[1][1]);
-    let pitch = (-m[2][0]).atan2(m[2][2]);
-    (yaw, roll, pitch)
-}
-
-/// Roll φ of a main-frame rotation [rad].
-pub(crate) fn roll_of(r: Rotation) -> f64 {
-    attitude(r).1
-}
-
-/// (ψ̇, φ̇, μ̇) from the angular velocity ω (paper axes) = ψ̇ z + φ̇ x1 + μ̇ y2.
-fn attitude_rates(yaw: f64, roll: f64, w: [f64; 3]) -> (f64, f64, f64) {
-    let (sy, cy) = yaw.sin_cos();
-    let (sr, cr) = roll.sin_cos();
-    let cols = [[0.0, 0.0, 1.0], [cy, sy, 0.0], [-sy * cr, cy * cr, sr]];
-    let det = |a: [f64; 3], b: [f64; 3], c: [f64; 3]| {
-        a[0] * (b[1] * c[2] - b[2] * c[1]) - b[0] * (a[1] * c[2] - a[2] * c[1])
-            + c[0] * (a[1] * b[2] - a[2] * b[1])
-    };
-    let d = det(cols[0], cols[1], cols[2]);
-    (
-        det(w, cols[1], cols[2]) / d,
-        det(cols[0], w, cols[2]) / d,
-        det(cols[0], cols[1], w) / d,
-    )
-}
-
 fn signals(e: &WheelEval) -> WheelSignals {
     let f = &e.forces;
     WheelSignals {
@@ -191,147 +150,206 @@ fn signals(e: &WheelEval) -> WheelSignals {
     }
 }
 
-impl Machine {
-    /// Mass [kg], mass centre [m] and its velocity [m/s] of the rear frame's
-    /// bodies (engine axes).
-    fn rear_frame_centre(&self) -> (f64, Vector, Vector) {
-        let mut hs = vec![self.rig.main_frame, self.rig.swingarm, self.rig.rear_wheel];
-        hs.extend(self.rig.rider);
-        hs.extend(self.rig.flywheel);
-        let (mut m, mut c, mut v) = (0.0, Vector::ZERO, Vector::ZERO);
-        for h in hs {
-            let mass = self.mass_of(h);
-            let b = self.body(h);
-            m += mass;
-            c += b.position * mass;
-            v += b.linvel * mass;
-        }
-        (m, c / m, v / m)
-    }
+/// One body as the observation sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BodyMass {
+    /// Pose and velocity, engine axes.
+    pub state: BodyState,
+    /// Mass [kg].
+    pub mass: f64,
+    /// Inertia about the mass centre, body-local engine axes [kg m²].
+    pub inertia: Matrix,
+    /// Part of the rear frame (main frame, rider, swingarm, rear wheel, flywheel).
+    pub rear_frame: bool,
+}
 
-    fn mass_of(&self, h: rapier3d_f64::prelude::RigidBodyHandle) -> f64 {
-        self.inertias
+/// Joint coordinates and rates the observation reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Joints {
+    /// Steer δ [rad].
+    pub steer: f64,
+    /// Steer rate δ̇ [rad/s].
+    pub steer_rate: f64,
+    /// Fork compression from full extension [m].
+    pub fork_travel: f64,
+    /// Swingarm compression at the wheel from full extension [m].
+    pub swingarm_travel: f64,
+    /// Flywheel rate relative to the main frame (0 without one) [rad/s].
+    pub flywheel_rate: f64,
+}
+
+/// Drag data: the air and where the drag acts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct DragSetup {
+    /// Air density [kg/m³].
+    pub air_density: f64,
+    /// Drag area Cd A [m²].
+    pub drag_area: f64,
+    /// Centre of pressure from the main frame's mass centre, main-frame
+    /// axes (engine orientation at build) [m].
+    pub centre_of_pressure: Vector,
+}
+
+/// The constants of a machine the observation needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Constants {
+    /// Height h of the rear-frame mass centre Gr above A at rest [m].
+    pub h: f64,
+    /// Gravity acceleration, 0 with gravity off [m/s²].
+    pub gravity: f64,
+    /// Drag, when on.
+    pub drag: Option<DragSetup>,
+    /// Fork and swingarm laws, when the suspension is free.
+    pub springs: Option<(Law, Law)>,
+    /// Radial tire stiffnesses (rear, front) [N/m], when the tires are on.
+    pub tires: Option<[f64; 2]>,
+}
+
+/// What observing needs of a machine: a read-only view, engine axes.
+pub(crate) trait View {
+    /// Current time [s].
+    fn time(&self) -> f64;
+    /// The rider's inputs in force.
+    fn inputs(&self) -> Inputs;
+    /// The main frame's pose and velocity.
+    fn main_frame(&self) -> BodyState;
+    /// Every body, in build order.
+    fn masses(&self) -> Vec<BodyMass>;
+    /// Both tires now (rear, front).
+    fn wheels(&self) -> [WheelEval; 2];
+    /// Joint coordinates and rates now.
+    fn joints(&self) -> Joints;
+    /// The machine's constants.
+    fn constants(&self) -> Constants;
+}
+
+/// Mass [kg], mass centre [m] and its velocity [m/s] of the rear frame's
+/// bodies (engine axes).
+fn rear_frame_centre(bodies: &[BodyMass]) -> (f64, Vector, Vector) {
+    let (mut m, mut c, mut v) = (0.0, Vector::ZERO, Vector::ZERO);
+    for b in bodies.iter().filter(|b| b.rear_frame) {
+        m += b.mass;
+        c += b.state.position * b.mass;
+        v += b.state.linvel * b.mass;
+    }
+    (m, c / m, v / m)
+}
+
+/// Drag force [N] on the main frame `main` and the velocity of its centre
+/// of pressure [m/s].
+fn drag_at(d: &DragSetup, main: &BodyState) -> (Vector, Vector) {
+    let cp = main.position + main.rotation * d.centre_of_pressure;
+    let v = main.linvel + main.angvel.cross(cp - main.position);
+    (drag(d.air_density, d.drag_area, v), v)
+}
+
+/// Everything observable now, under the last inputs.
+pub(crate) fn observe(m: &impl View) -> Observation {
+    let main = m.main_frame();
+    let k = m.constants();
+    let (yaw, roll, pitch) = attitude(main.rotation);
+    let w = to_paper(main.angvel);
+    let (yaw_rate, roll_rate, pitch_rate) = attitude_rates(yaw, roll, w);
+    let (_, gr, v_gr) = rear_frame_centre(&m.masses());
+    let down = main.rotation * (-UP);
+    let a = gr + down * k.h;
+    let v_a = v_gr + main.angvel.cross(a - gr);
+    let pa = to_paper(a);
+    let pv = to_paper(v_a);
+    let (sy, cy) = yaw.sin_cos();
+    let u = pv[0] * cy + pv[1] * sy;
+    let v = -pv[0] * sy + pv[1] * cy;
+    let [rear, front] = m.wheels();
+    let inputs = m.inputs();
+    let drive_power = -inputs.tau_rear * rear.spin_rate - inputs.tau_front * front.spin_rate;
+    let drag_power = k.drag.map_or(0.0, |d| {
+        let (f, vcp) = drag_at(&d, &main);
+        f.dot(vcp)
+    });
+    let j = m.joints();
+    Observation {
+        t: m.time(),
+        x: pa[0],
+        y: pa[1],
+        yaw,
+        roll,
+        steer: j.steer,
+        speed: pv[0].hypot(pv[1]),
+        u,
+        v,
+        yaw_rate,
+        roll_rate,
+        steer_rate: j.steer_rate,
+        rear: signals(&rear),
+        front: signals(&front),
+        drive_power,
+        pitch,
+        pitch_rate,
+        height: gr.z,
+        fork_travel: j.fork_travel,
+        swingarm_travel: j.swingarm_travel,
+        drag_power,
+        flywheel_rate: j.flywheel_rate,
+    }
+}
+
+/// World inertia tensor of a body [kg m²].
+fn world_inertia(b: &BodyMass) -> Matrix {
+    let r = Matrix::from_quat(b.state.rotation);
+    r * b.inertia * r.transpose()
+}
+
+/// Mechanical energy now [J].
+pub(crate) fn energy(m: &impl View) -> Energy {
+    let k = m.constants();
+    let (mut kinetic, mut gravity, mut mass) = (0.0, 0.0, 0.0);
+    let mut momentum = Vector::ZERO;
+    for b in m.masses() {
+        let s = &b.state;
+        let world = world_inertia(&b);
+        kinetic += 0.5 * b.mass * s.linvel.length_squared() + 0.5 * s.angvel.dot(world * s.angvel);
+        gravity += b.mass * k.gravity * s.position.z;
+        mass += b.mass;
+        momentum += s.linvel * b.mass;
+    }
+    let j = m.joints();
+    let springs = k.springs.map_or(0.0, |(fork, swingarm)| {
+        fork.energy(j.fork_travel) + swingarm.energy(j.swingarm_travel)
+    });
+    let tires = k.tires.map_or(0.0, |stiffness| {
+        m.wheels()
             .iter()
-            .find(|(k, ..)| *k == h)
-            .map_or(0.0, |&(_, m, _)| m)
+            .zip(stiffness)
+            .map(|(e, k)| {
+                let d = e.contact.penetration.max(0.0);
+                0.5 * k * d * d
+            })
+            .sum()
+    });
+    Energy {
+        kinetic,
+        kinetic_of_mass_centre: 0.5 * momentum.length_squared() / mass,
+        gravity,
+        springs,
+        tires,
     }
+}
 
-    /// Everything observable now, under the last inputs.
-    pub fn observe(&self) -> Observation {
-        let main = self.body(self.rig.main_frame);
-        let (yaw, roll, pitch) = attitude(main.rotation);
-        let w = to_paper(main.angvel);
-        let (yaw_rate, roll_rate, pitch_rate) = attitude_rates(yaw, roll, w);
-        let (_, gr, v_gr) = self.rear_frame_centre();
-        let down = main.rotation * (-UP);
-        let a = gr + down * self.vehicle.geometry.h;
-        let v_a = v_gr + main.angvel.cross(a - gr);
-        let pa = to_paper(a);
-        let pv = to_paper(v_a);
-        let (sy, cy) = yaw.sin_cos();
-        let u = pv[0] * cy + pv[1] * sy;
-        let v = -pv[0] * sy + pv[1] * cy;
-        let rear = self.wheel(WheelId::Rear);
-        let front = self.wheel(WheelId::Front);
-        let drive_power =
-            -self.inputs.tau_rear * rear.spin_rate - self.inputs.tau_front * front.spin_rate;
-        let drag_power = if self.config.aero {
-            let ad = &self.vehicle.aero;
-            let cp = main.position
-                + main.rotation
-                    * (to_engine(self.layout.centre_of_pressure)
-                        - to_engine(self.split.main_frame.centre));
-            let vcp = main.linvel + main.angvel.cross(cp - main.position);
-            crate::actuation::drag(ad.air_density, ad.drag_area, vcp).dot(vcp)
-        } else {
-            0.0
-        };
-        Observation {
-            t: self.t,
-            x: pa[0],
-            y: pa[1],
-            yaw,
-            roll,
-            steer: self.coord(self.rig.steer),
-            speed: pv[0].hypot(pv[1]),
-            u,
-            v,
-            yaw_rate,
-            roll_rate,
-            steer_rate: self.rate(self.rig.steer),
-            rear: signals(&rear),
-            front: signals(&front),
-            drive_power,
-            pitch,
-            pitch_rate,
-            height: gr.z,
-            fork_travel: self.fork_state().0,
-            swingarm_travel: self.swingarm_state().0,
-            drag_power,
-            flywheel_rate: self.rig.flywheel_dof.map_or(0.0, |d| self.rate(d)),
-        }
+/// Total angular momentum about the machine's mass centre, paper axes [N m s].
+pub(crate) fn angular_momentum(m: &impl View) -> [f64; 3] {
+    let bodies = m.masses();
+    let (mut mass, mut c, mut p) = (0.0, Vector::ZERO, Vector::ZERO);
+    for b in &bodies {
+        mass += b.mass;
+        c += b.state.position * b.mass;
+        p += b.state.linvel * b.mass;
     }
-
-    /// Mechanical energy now [J].
-    pub fn energy(&self) -> Energy {
-        let g = -self.engine.gravity.z;
-        let (mut kinetic, mut gravity, mut mass) = (0.0, 0.0, 0.0);
-        let mut momentum = Vector::ZERO;
-        for &(h, m, local) in &self.inertias {
-            let b = self.body(h);
-            let r = rapier3d_f64::math::Matrix::from_quat(b.rotation);
-            let world = r * local * r.transpose();
-            kinetic += 0.5 * m * b.linvel.length_squared() + 0.5 * b.angvel.dot(world * b.angvel);
-            gravity += m * g * b.position.z;
-            mass += m;
-            momentum += b.linvel * m;
-        }
-        let fork = self.fork_state().0;
-        let swing = self.swingarm_state().0;
-        let springs = if self.config.suspension == crate::Suspension::Free {
-            self.susp.fork.energy(fork) + self.susp.swingarm.energy(swing)
-        } else {
-            0.0
-        };
-        let tires = if self.config.tires_enabled {
-            WheelId::BOTH
-                .iter()
-                .enumerate()
-                .map(|(i, &w)| {
-                    let d = self.wheel(w).contact.penetration.max(0.0);
-                    0.5 * self.tires[i].radial_stiffness * d * d
-                })
-                .sum()
-        } else {
-            0.0
-        };
-        Energy {
-            kinetic,
-            kinetic_of_mass_centre: 0.5 * momentum.length_squared() / mass,
-            gravity,
-            springs,
-            tires,
-        }
+    let c = c / mass;
+    let vc = p / mass;
+    let mut l = Vector::ZERO;
+    for b in &bodies {
+        let s = &b.state;
+        l += world_inertia(b) * s.angvel + (s.position - c).cross((s.linvel - vc) * b.mass);
     }
-
-    /// Total angular momentum about the machine's mass centre, paper axes [N m s].
-    pub fn angular_momentum(&self) -> [f64; 3] {
-        let (mut mass, mut c, mut p) = (0.0, Vector::ZERO, Vector::ZERO);
-        for &(h, m, _) in &self.inertias {
-            let b = self.body(h);
-            mass += m;
-            c += b.position * m;
-            p += b.linvel * m;
-        }
-        let c = c / mass;
-        let vc = p / mass;
-        let mut l = Vector::ZERO;
-        for &(h, m, local) in &self.inertias {
-            let b = self.body(h);
-            let r = rapier3d_f64::math::Matrix::from_quat(b.rotation);
-            let world = r * local * r.transpose();
-            l += world * b.angvel + (b.position - c).cross((b.linvel - vc) * m);
-        }
-        to_paper(l)
-    }
+    to_paper(l)
 }

@@ -4,7 +4,7 @@
 //! written out with a hand-coded parallel-axis formula and the front one
 //! expressed in Σ4 by projecting on the caster-rotated axes; `split()` must
 //! hand back the known main frame and steering head. Nothing here calls
-//! `combine()` or the crate's `linalg`.
+//! `combine()` or nalgebra.
 
 mod common;
 

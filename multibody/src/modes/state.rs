@@ -6,10 +6,10 @@
 use rapier3d_f64::math::{Rotation, Vector};
 use serde::{Deserialize, Serialize};
 
+use crate::attitude::attitude;
 use crate::axes::{to_engine, to_paper};
 use crate::engine::{Engine, Sets};
 use crate::machine::Machine;
-use crate::observe::attitude;
 use crate::slip::SlipState;
 
 /// One component of the reduced state (paper axes and signs).

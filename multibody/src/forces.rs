@@ -1,0 +1,114 @@
+//! The wrench the machine applies to its bodies for one step: tire forces
+//! and moments at the contacts, the rider's torques, the steering damper,
+//! the suspension springs and dampers, the drag, an optional external torque.
+
+use rapier3d_f64::math::Vector;
+
+use crate::actuation::{Inputs, drag, force_pair, torque_pair};
+use crate::axes::to_engine;
+use crate::machine::Machine;
+use crate::wheel::WheelEval;
+
+impl Machine {
+    /// Replace the forces queued on every body by those of the current
+    /// state under `inputs`, with the tires `wheels` (rear, front).
+    pub(crate) fn apply_forces(&mut self, inputs: &Inputs, wheels: &[WheelEval; 2]) {
+        let main = self.body(self.rig.main_frame);
+        let head = self.body(self.rig.steering_head);
+        let sliders = self.body(self.rig.sliders);
+        let swingarm = self.body(self.rig.swingarm);
+        let fork = self.fork_state();
+        let swing = self.swingarm_state();
+        let steer_rate = self.rate(self.rig.steer);
+        let damped = self.config.dampers;
+        let rig = self.rig;
+        let bodies = &mut self.engine.sets.bodies;
+        for h in [
+            Some(rig.main_frame),
+            rig.rider,
+            Some(rig.swingarm),
+            Some(rig.rear_wheel),
+            rig.flywheel,
+            Some(rig.steering_head),
+            Some(rig.sliders),
+            Some(rig.front_wheel),
+        ]
+        .into_iter()
+        .flatten()
+        {
+            bodies[h].reset_forces(false);
+            bodies[h].reset_torques(false);
+        }
+        // Tires: forces at P, moments about the tire axes, on the wheel.
+        for (w, e) in [rig.rear_wheel, rig.front_wheel].into_iter().zip(wheels) {
+            let c = &e.contact;
+            let f = c.heading * e.forces.x + c.lateral * e.forces.y + c.normal * e.radial_force;
+            let m = c.heading * e.forces.mx - c.normal * e.forces.mz;
+            bodies[w].add_force_at_point(f, c.point, false);
+            bodies[w].add_torque(m, false);
+        }
+        // Rider torques: drive pairs about the axles, steering pair about the axis.
+        let right_sw = swingarm.rotation * to_engine([0.0, 1.0, 0.0]);
+        let right_sl = sliders.rotation * to_engine([0.0, 1.0, 0.0]);
+        let axis = main.rotation * to_engine(self.layout.steer_axis_down);
+        torque_pair(
+            bodies,
+            rig.rear_wheel,
+            rig.swingarm,
+            -right_sw * inputs.tau_rear,
+        );
+        torque_pair(
+            bodies,
+            rig.front_wheel,
+            rig.sliders,
+            -right_sl * inputs.tau_front,
+        );
+        let damper = if damped {
+            self.vehicle.steering.damper * steer_rate
+        } else {
+            0.0
+        };
+        torque_pair(
+            bodies,
+            rig.steering_head,
+            rig.main_frame,
+            axis * (inputs.tau_steer - damper),
+        );
+        // Suspensions.
+        if rig.fork_dof.is_some() {
+            let up = head.rotation * to_engine(self.layout.steer_axis_down) * -1.0;
+            let f = self.susp.fork.force(fork.0, fork.1, damped);
+            force_pair(
+                bodies,
+                rig.sliders,
+                rig.steering_head,
+                -up * f,
+                sliders.position,
+            );
+        }
+        if rig.swingarm_dof.is_some() {
+            let left = main.rotation * to_engine([0.0, -1.0, 0.0]);
+            let t = self.susp.swingarm.force(swing.0, swing.1, damped) * self.susp.lever;
+            torque_pair(bodies, rig.swingarm, rig.main_frame, -left * t);
+        }
+        // Drag at the centre of pressure (a point of the main frame).
+        if self.config.aero {
+            let a = &self.vehicle.aero;
+            let cp = main.position
+                + main.rotation
+                    * (to_engine(self.layout.centre_of_pressure)
+                        - to_engine(self.split.main_frame.centre));
+            let v = main.linvel + main.angvel.cross(cp - main.position);
+            let f = drag(a.air_density, a.drag_area, v);
+            let at = if self.config.drag_at_ground {
+                self.ground.probe(cp).point
+            } else {
+                cp
+            };
+            bodies[rig.main_frame].add_force_at_point(f, at, false);
+        }
+        if self.external_torque != Vector::ZERO {
+            bodies[rig.main_frame].add_torque(self.external_torque, false);
+        }
+    }
+}
