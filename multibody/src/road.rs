@@ -3,11 +3,14 @@
 //!
 //! [`Road`] is the plain, serialisable description (paper axes: x forward,
 //! y right, heights positive upwards); [`Ground`] is the built shape the
-//! contact search queries with vertical ray casts.
+//! contact search queries: the plane z = 0 in closed form (what a vertical
+//! ray cast on parry's half-space returns, to the bit), a height field by a
+//! vertical ray cast on parry's field where the point lies over its
+//! footprint.
 
 use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::parry::query::{Ray, RayCast};
-use rapier3d_f64::parry::shape::{HalfSpace, HeightField};
+use rapier3d_f64::parry::shape::HeightField;
 use rapier3d_f64::parry::utils::Array2;
 use serde::{Deserialize, Serialize};
 
@@ -163,11 +166,24 @@ pub struct Plane {
     pub normal: Vector,
 }
 
+/// Margin around a height field's footprint inside which points are ray
+/// cast on the field; beyond it the road is the plane z = 0 [m].
+pub const FOOTPRINT_MARGIN_M: f64 = 1e-6;
+
+/// A height field as built: parry's shape, its pose, and its footprint
+/// (engine x and y bounds, margin included) [m].
+#[derive(Debug, Clone)]
+struct Field {
+    shape: HeightField,
+    pose: Pose,
+    x: (f64, f64),
+    y: (f64, f64),
+}
+
 /// The built road shape.
 #[derive(Debug, Clone)]
 pub struct Ground {
-    flat: HalfSpace,
-    field: Option<(HeightField, Pose)>,
+    field: Option<Field>,
 }
 
 impl Ground {
@@ -187,44 +203,68 @@ impl Ground {
                 let shape = HeightField::new(heights, Vector::new(ex, 1.0, ey));
                 let centre = to_engine([g.x0 + ex / 2.0, g.y0 + ey / 2.0, 0.0]);
                 let rot = Rotation::from_rotation_x(std::f64::consts::FRAC_PI_2);
-                Some((shape, Pose::from_parts(centre, rot)))
+                let m = FOOTPRINT_MARGIN_M;
+                Some(Field {
+                    shape,
+                    pose: Pose::from_parts(centre, rot),
+                    x: (g.x0 - m, g.x0 + ex + m),
+                    // Paper y is the engine's −y.
+                    y: (-(g.y0 + ey) - m, -g.y0 + m),
+                })
             }
         };
-        Self {
-            flat: HalfSpace::new(UP),
-            field,
-        }
+        Self { field }
     }
 
     /// The tangent plane of the road vertically below (or above) the engine
-    /// point `p`, found by a downward ray cast.
+    /// point `p`: a downward ray cast from [`PROBE_HEIGHT_M`] above it.
     pub fn probe(&self, p: Vector) -> Plane {
-        let origin = Vector::new(p.x, p.y, p.z + PROBE_HEIGHT_M);
-        let ray = Ray::new(origin, -UP);
-        let max = f64::MAX;
-        if let Some((shape, pose)) = &self.field
-            && let Some(hit) = shape.cast_ray_and_get_normal(pose, &ray, max, true)
+        if let Some(f) = &self.field
+            && (f.x.0..=f.x.1).contains(&p.x)
+            && (f.y.0..=f.y.1).contains(&p.y)
         {
-            return Plane {
-                point: ray.point_at(hit.time_of_impact),
-                normal: hit.normal.normalize(),
-            };
+            let origin = Vector::new(p.x, p.y, p.z + PROBE_HEIGHT_M);
+            let ray = Ray::new(origin, -UP);
+            if let Some(hit) = f
+                .shape
+                .cast_ray_and_get_normal(&f.pose, &ray, f64::MAX, true)
+            {
+                return Plane {
+                    point: ray.point_at(hit.time_of_impact),
+                    normal: hit.normal.normalize(),
+                };
+            }
         }
-        let hit = self
-            .flat
-            .cast_ray_and_get_normal(&Pose::IDENTITY, &ray, max, true);
-        match hit {
-            Some(h) => Plane {
-                point: ray.point_at(h.time_of_impact),
-                normal: UP,
-            },
-            // The point is more than PROBE_HEIGHT_M below the plane.
-            None => Plane {
-                point: Vector::new(p.x, p.y, 0.0),
-                normal: UP,
-            },
-        }
+        flat_probe(p)
     }
+}
+
+/// The plane z = 0 below (or above) `p`, by the arithmetic of parry's ray
+/// cast on its solid half-space (a downward ray from [`PROBE_HEIGHT_M`]
+/// above `p`), inlined so that the result is the same to the bit, signs of
+/// zero included: the point on the plane; the ray's origin when that lies
+/// more than [`PROBE_HEIGHT_M`] below the plane (inside the solid); the
+/// point straight below when the cast finds nothing (a non-finite
+/// coordinate, only ever seen on a diverged machine).
+fn flat_probe(p: Vector) -> Plane {
+    let origin = Vector::new(p.x, p.y, p.z + PROBE_HEIGHT_M);
+    let dir = -UP;
+    // parry casts in the shape's frame (the identity here, which can still
+    // flip the sign of a zero) and reports the point on the world ray.
+    let local_origin = Pose::IDENTITY.inverse_transform_point(origin);
+    let local_dir = Pose::IDENTITY.rotation.inverse() * dir;
+    let depth = UP.dot(-local_origin);
+    let point = if depth > 0.0 {
+        origin
+    } else {
+        let t = depth / UP.dot(local_dir);
+        if (0.0..=f64::MAX).contains(&t) {
+            origin + dir * t
+        } else {
+            Vector::new(p.x, p.y, 0.0)
+        }
+    };
+    Plane { point, normal: UP }
 }
 
 #[cfg(test)]
@@ -264,6 +304,51 @@ mod tests {
         // off the grid: the plane z = 0
         let off = g.probe(to_engine([-3.0, 1.0, 0.0]));
         assert!(off.point.z.abs() < 1e-12);
+    }
+
+    /// Reference: parry's own ray cast on its solid half-space, the probe
+    /// this closed form replaces. Bug caught: a closed form that differs by
+    /// a rounding or a sign of zero (the runs would stop being bit-identical).
+    #[test]
+    fn flat_probe_is_the_half_space_ray_cast_to_the_bit() {
+        use rapier3d_f64::parry::shape::HalfSpace;
+        let plane = HalfSpace::new(UP);
+        let zs = [
+            0.4,
+            0.0,
+            -0.0,
+            -0.3,
+            -9.99,
+            -10.0,
+            -10.5,
+            1e-300,
+            3e7,
+            f64::NAN,
+        ];
+        let xs = [0.0, -0.0, 3.25, -1e-3, 1.0 / 3.0, f64::NAN, f64::INFINITY, 1e12];
+        for &x in &xs {
+            for &y in &xs {
+                for &z in &zs {
+                    let p = Vector::new(x, y, z);
+                    let ray = Ray::new(Vector::new(p.x, p.y, p.z + PROBE_HEIGHT_M), -UP);
+                    let cast = plane.cast_ray_and_get_normal(&Pose::IDENTITY, &ray, f64::MAX, true);
+                    let expected = match cast {
+                        Some(h) => ray.point_at(h.time_of_impact),
+                        None => Vector::new(p.x, p.y, 0.0),
+                    };
+                    let got = flat_probe(p).point;
+                    // Same bits, or both NaN (a NaN's payload is not a result).
+                    let same =
+                        |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                    assert!(
+                        same(got.x, expected.x)
+                            && same(got.y, expected.y)
+                            && same(got.z, expected.z),
+                        "at {p:?}: {got:?} against {expected:?}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
