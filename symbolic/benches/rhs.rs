@@ -3,7 +3,9 @@
 //! and 1 kHz by a proportional rider (so they change at every update, as the
 //! PI rider's do), on one core, for the continuous zero-order hold and the
 //! former restart-each-interval path; and the same 30 s as one interval.
-//! Real-time factor = 30 s / (time per run).
+//! Real-time factor = 30 s / (time per run). Each with the generated
+//! closed-form evaluation (the default) and the AD reference
+//! ([`Evaluator`]).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -11,7 +13,7 @@ use std::time::Duration;
 use symbolic::dynamics::state_derivative;
 use symbolic::sim::{SimConfig, Simulator, Stepping};
 use symbolic::trim::{Trim, TrimTarget, solve};
-use symbolic::{Inputs, Model, Options};
+use symbolic::{Evaluator, Inputs, Model, Options};
 use vehicle::Vehicle;
 
 /// Simulated time of one run [s].
@@ -21,13 +23,19 @@ const YAW_RATE_GAIN: f64 = 50.0;
 /// Speed gain of the benchmark's rider [N m per m/s] (the paper's P1).
 const SPEED_GAIN: f64 = 2.0;
 
-fn model() -> Model {
+fn model(evaluation: Evaluator) -> Model {
     let v = Vehicle::from_file(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../fixtures/vehicles/paper_awd.toml"
     ))
     .unwrap();
-    Model::new(&v, Options::default())
+    Model::new(
+        &v,
+        Options {
+            evaluation,
+            ..Options::default()
+        },
+    )
 }
 
 /// 30 s of the trimmed turn with the inputs updated every `period_s` [s].
@@ -46,13 +54,13 @@ fn closed_loop(m: &Model, trim: &Trim, target: &TrimTarget, config: SimConfig, p
 }
 
 fn benches(c: &mut Criterion) {
-    let m = model();
     let target = TrimTarget {
         speed: 15.0,
         yaw_rate: 0.075,
         front_split: 0.0,
     };
-    let t = solve(&m, &target).unwrap();
+    let evaluators = [("ad", Evaluator::Ad), ("generated", Evaluator::Generated)];
+    let t = solve(&model(Evaluator::Ad), &target).unwrap();
     let x: [f64; 14] = std::array::from_fn(|i| {
         if i < 7 {
             t.state.q[i]
@@ -60,34 +68,43 @@ fn benches(c: &mut Criterion) {
             t.state.qd[i - 7]
         }
     });
-    c.bench_function("rhs_eval", |b| {
-        b.iter(|| state_derivative(&m, black_box(&x), black_box(&t.inputs)))
-    });
+    let mut g = c.benchmark_group("rhs_eval");
+    for (name, evaluation) in evaluators {
+        let m = model(evaluation);
+        g.bench_function(name, |b| {
+            b.iter(|| state_derivative(&m, black_box(&x), black_box(&t.inputs)))
+        });
+    }
+    g.finish();
     let mut g = c.benchmark_group("steady_turn_30s");
     g.sample_size(10)
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(5));
-    for (name, stepping) in [
-        ("continuous", Stepping::Continuous),
-        ("restart", Stepping::RestartEachInterval),
-    ] {
-        let config = SimConfig {
-            stepping,
-            ..SimConfig::default()
-        };
-        for (rate, period) in [("100hz", 1e-2), ("1khz", 1e-3)] {
-            g.bench_function(format!("{name}_control_{rate}"), |b| {
-                b.iter(|| closed_loop(&m, &t, &target, config, period))
-            });
+    for (ename, evaluation) in evaluators {
+        let m = model(evaluation);
+        let mut variants = vec![("continuous", Stepping::Continuous)];
+        if evaluation == Evaluator::Ad {
+            variants.push(("restart", Stepping::RestartEachInterval));
         }
+        for (name, stepping) in variants {
+            let config = SimConfig {
+                stepping,
+                ..SimConfig::default()
+            };
+            for (rate, period) in [("100hz", 1e-2), ("1khz", 1e-3)] {
+                g.bench_function(format!("{ename}_{name}_control_{rate}"), |b| {
+                    b.iter(|| closed_loop(&m, &t, &target, config, period))
+                });
+            }
+        }
+        g.bench_function(format!("{ename}_one_interval"), |b| {
+            b.iter(|| {
+                let mut sim = Simulator::new(&m, t.state, SimConfig::default());
+                sim.advance(&t.inputs, RUN_S).unwrap();
+                black_box(sim.state().q)
+            })
+        });
     }
-    g.bench_function("one_interval", |b| {
-        b.iter(|| {
-            let mut sim = Simulator::new(&m, t.state, SimConfig::default());
-            sim.advance(&t.inputs, RUN_S).unwrap();
-            black_box(sim.state().q)
-        })
-    });
     g.finish();
 }
 

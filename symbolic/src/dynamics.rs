@@ -11,6 +11,13 @@
 //!   d/dt p = M q̈ + (∂p/∂q) q̇.
 //!
 //! So f = −(∂p/∂q) q̇ + ∂T/∂q − ∂V/∂q; no term of the EOMs is typed by hand.
+//!
+//! [`evaluate`] runs either these passes ([`evaluate_ad`], the reference) or,
+//! in `f64` with [`Evaluator::Generated`] and a model the generated code
+//! covers, the same operations recorded once and emitted as straight-line
+//! code ([`crate::codegen`], [`crate::generated`]).
+
+use std::any::Any;
 
 use num_dual::Dual;
 use vehicle::Scalar;
@@ -19,14 +26,15 @@ use crate::coords::{DELTA, N_DOF, PHI, PSI};
 use crate::energy::{kinetic, kinetic_form, potential};
 use crate::forces::{self, Contact};
 use crate::kinematics::{Pose, Rates, pose, rates};
-use crate::model::ForceModel;
+use crate::generated;
+use crate::model::{Evaluator, ForceModel};
 use crate::{Inputs, Model};
 
 /// Seeded coordinates: ψ, φ, δ.
 const SEEDED: [usize; 3] = [PSI, PHI, DELTA];
 
 /// Everything one evaluation of the dynamics computes.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Evaluation<S> {
     pub pose: Pose<S>,
     /// Rates at the actual q̇.
@@ -44,8 +52,38 @@ pub struct Evaluation<S> {
     pub momentum: [S; N_DOF],
 }
 
-/// Evaluate M, the Lagrangian terms and the kinematics at (q, q̇).
+/// Evaluate M, the Lagrangian terms and the kinematics at (q, q̇): by the
+/// generated code when the options ask for it, the scalar is `f64` and the
+/// model is one the code covers; by [`evaluate_ad`] otherwise.
 pub fn evaluate<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evaluation<S> {
+    if m.options.evaluation == Evaluator::Generated
+        && let Some(ev) = evaluate_generated(m, q, qd)
+    {
+        return ev;
+    }
+    evaluate_ad(m, q, qd)
+}
+
+/// The generated evaluation, if `S` is `f64` and the model's structure is
+/// the generated one.
+fn evaluate_generated<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    qd: &[S; N_DOF],
+) -> Option<Evaluation<S>> {
+    let q = (q as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
+    let qd = (qd as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
+    let k = m.generated_params()?;
+    let mut slot: Option<Evaluation<S>> = None;
+    let out = (&mut slot as &mut dyn Any).downcast_mut::<Option<Evaluation<f64>>>()?;
+    let mut ev = Evaluation::default();
+    generated::thin::evaluate(k, q, qd, &mut ev);
+    *out = Some(ev);
+    slot
+}
+
+/// [`evaluate`] by dual-number passes over the scalar-generic T and V.
+pub fn evaluate_ad<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evaluation<S> {
     // ∂T/∂q and ∂V/∂q: one dual pass per seeded coordinate.
     let mut lagrange = [S::zero(); N_DOF];
     let qd_const = qd.map(Dual::from_re);

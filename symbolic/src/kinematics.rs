@@ -27,7 +27,7 @@ use crate::{pitch, torus};
 pub use crate::torus::down;
 
 /// Configuration-dependent geometry (components in Σ1, points from A) [m].
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Pose<S> {
     /// cos ψ, sin ψ.
     pub cos_psi: S,
@@ -130,7 +130,7 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
 }
 
 /// Velocity-level kinematics; linear in q̇ at a fixed pose.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Rates<S> {
     /// Velocity of A [m/s].
     pub v_a: V3<S>,

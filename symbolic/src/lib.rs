@@ -10,10 +10,12 @@
 //! [`Inputs`] are plain data.
 
 pub mod balance;
+pub mod codegen;
 pub mod coords;
 pub mod dynamics;
 pub mod energy;
 pub mod forces;
+pub mod generated;
 pub mod integrate;
 pub mod kinematics;
 pub mod linearize;
@@ -25,4 +27,6 @@ pub mod trim;
 pub mod vec3;
 
 pub use coords::{Inputs, N_DOF, State};
-pub use model::{ForceModel, FrontContact, LoadModel, Model, Options, OptionsError, TireShape};
+pub use model::{
+    Evaluator, ForceModel, FrontContact, LoadModel, Model, Options, OptionsError, TireShape,
+};

@@ -1,9 +1,12 @@
 //! The immutable model: vehicle parameters plus modelling options.
 
+use std::sync::OnceLock;
+
 use serde::{Deserialize, Serialize};
 use vehicle::{Axle, Vehicle};
 
 use crate::coords::{N_DOF, State, THETA_F, THETA_R, X};
+use crate::generated::thin;
 
 /// How the tire forces and moments enter the equations of motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -55,6 +58,22 @@ pub enum FrontContact {
     Exact,
 }
 
+/// How [`crate::dynamics::evaluate`] computes M, the Lagrangian terms and
+/// the kinematics in `f64`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Evaluator {
+    /// The generated straight-line code ([`crate::generated`]) where it
+    /// covers the model (thin discs, no pitch constraint, a vehicle whose
+    /// recording has the generated structure), the AD passes elsewhere. It
+    /// agrees with `Ad` to 1e-12 (test `generated`) and is the faster.
+    #[default]
+    Generated,
+    /// Always the dual-number passes (the reference; dual scalars always
+    /// take this path).
+    Ad,
+}
+
 /// Modelling options; the defaults are the exact model with the paper's loads.
 ///
 /// The toroidal model is [`Options::toroidal`]:
@@ -77,6 +96,9 @@ pub struct Options {
     /// Front contact held on the road by a pitch constraint, or not.
     #[serde(default)]
     pub front_contact: FrontContact,
+    /// Generated or AD evaluation (same equations; a speed choice).
+    #[serde(default)]
+    pub evaluation: Evaluator,
 }
 
 impl Default for Options {
@@ -90,6 +112,7 @@ impl Default for Options {
             gravity: true,
             tire_shape: TireShape::Thin,
             front_contact: FrontContact::Free,
+            evaluation: Evaluator::Generated,
         }
     }
 }
@@ -136,6 +159,21 @@ pub struct Model {
     /// Front wheel centre in Σ4 relative to the steering-axis foot H = A + a X3:
     /// (d along X4, z_c along Z4) [m].
     pub(crate) front_wheel_offset: (f64, f64),
+    /// Parameters of the generated evaluation, found on first use.
+    generated: GeneratedParams,
+}
+
+/// The generated code's parameters for a model, computed once (a recording
+/// of the model, [`crate::codegen::params`]); `None` inside when the
+/// generated code does not cover it. A cache: models compare equal
+/// whatever its state.
+#[derive(Debug, Clone, Default)]
+struct GeneratedParams(OnceLock<Option<Box<[f64; thin::N_PARAMS]>>>);
+
+impl PartialEq for GeneratedParams {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 impl Model {
@@ -152,7 +190,23 @@ impl Model {
             options,
             static_loads: vehicle.static_loads(),
             front_wheel_offset: (d, z_c),
+            generated: GeneratedParams::default(),
         }
+    }
+
+    /// Whether [`crate::dynamics::evaluate`] runs the generated code for
+    /// `f64` (the options ask for it and the code covers this model).
+    pub fn uses_generated_evaluation(&self) -> bool {
+        self.options.evaluation == Evaluator::Generated && self.generated_params().is_some()
+    }
+
+    /// Parameters of the generated evaluation, `None` if it does not cover
+    /// this model (recorded on the first call).
+    pub(crate) fn generated_params(&self) -> Option<&[f64; thin::N_PARAMS]> {
+        self.generated
+            .0
+            .get_or_init(|| crate::codegen::params(self))
+            .as_deref()
     }
 
     /// The vehicle the model was built from.

@@ -1,0 +1,92 @@
+//! The scalars of an [`Evaluation`], each with the Rust place expression
+//! that names it (`mass[2][1]`, `pose.r2[0][1]`, `unit[3].v_gr[2]`): the
+//! outputs of the recording and the left-hand sides of the generated code.
+
+use crate::dynamics::Evaluation;
+use crate::kinematics::{Pose, Rates};
+
+/// Visit every scalar of `ev` with its place name relative to `ev`.
+pub fn visit<S: Copy>(ev: &Evaluation<S>, f: &mut dyn FnMut(String, S)) {
+    pose(&ev.pose, "pose.", f);
+    rates(&ev.rates, "rates.", f);
+    for (j, u) in ev.unit.iter().enumerate() {
+        rates(u, &format!("unit[{j}]."), f);
+    }
+    for (i, row) in ev.mass.iter().enumerate() {
+        for (j, &x) in row.iter().enumerate() {
+            f(format!("mass[{i}][{j}]"), x);
+        }
+    }
+    for (i, &x) in ev.lagrange.iter().enumerate() {
+        f(format!("lagrange[{i}]"), x);
+    }
+    f("kinetic".into(), ev.kinetic);
+    f("potential".into(), ev.potential);
+    for (i, &x) in ev.momentum.iter().enumerate() {
+        f(format!("momentum[{i}]"), x);
+    }
+}
+
+fn vector<S: Copy>(v: &[S; 3], name: String, f: &mut dyn FnMut(String, S)) {
+    for (i, &x) in v.iter().enumerate() {
+        f(format!("{name}[{i}]"), x);
+    }
+}
+
+fn matrix<S: Copy>(m: &[[S; 3]; 3], name: String, f: &mut dyn FnMut(String, S)) {
+    for (i, row) in m.iter().enumerate() {
+        vector(row, format!("{name}[{i}]"), f);
+    }
+}
+
+fn pose<S: Copy>(p: &Pose<S>, pre: &str, f: &mut dyn FnMut(String, S)) {
+    f(format!("{pre}cos_psi"), p.cos_psi);
+    f(format!("{pre}sin_psi"), p.sin_psi);
+    for (name, m) in [("r2", &p.r2), ("r3", &p.r3), ("r4", &p.r4)] {
+        matrix(m, format!("{pre}{name}"), f);
+    }
+    for (name, v) in [
+        ("gr", &p.gr),
+        ("h", &p.h),
+        ("gf", &p.gf),
+        ("cr", &p.cr),
+        ("cf", &p.cf),
+        ("p", &p.p),
+        ("s", &p.s),
+        ("cp", &p.cp),
+        ("n_f", &p.n_f),
+        ("u_f", &p.u_f),
+        ("o_r", &p.o_r),
+        ("pitch_axis", &p.pitch_axis),
+    ] {
+        vector(v, format!("{pre}{name}"), f);
+    }
+    f(format!("{pre}w_f"), p.w_f);
+    f(format!("{pre}mu"), p.mu);
+    f(format!("{pre}mu_phi"), p.mu_phi);
+    f(format!("{pre}mu_delta"), p.mu_delta);
+}
+
+fn rates<S: Copy>(r: &Rates<S>, pre: &str, f: &mut dyn FnMut(String, S)) {
+    for (name, v) in [
+        ("v_a", &r.v_a),
+        ("omega_r", &r.omega_r),
+        ("omega_f", &r.omega_f),
+        ("omega_r_body", &r.omega_r_body),
+        ("omega_f_body", &r.omega_f_body),
+        ("v_gr", &r.v_gr),
+        ("v_gf", &r.v_gf),
+        ("omega_wr", &r.omega_wr),
+        ("omega_wf", &r.omega_wf),
+        ("v_p_material", &r.v_p_material),
+        ("v_s_material", &r.v_s_material),
+        ("v_p", &r.v_p),
+        ("v_s", &r.v_s),
+        ("v_cp", &r.v_cp),
+    ] {
+        vector(v, format!("{pre}{name}"), f);
+    }
+    f(format!("{pre}spin_r"), r.spin_r);
+    f(format!("{pre}spin_f"), r.spin_f);
+    f(format!("{pre}steer_rate"), r.steer_rate);
+}

@@ -1,0 +1,4 @@
+//! Generated straight-line equations (see [`crate::codegen`]); the files
+//! here are written by the generator and checked by a test, never edited.
+
+pub mod thin;

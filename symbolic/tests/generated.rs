@@ -1,0 +1,135 @@
+//! The generated closed-form equations: the checked-in file is what the
+//! generator writes today, and the generated right-hand side agrees with the
+//! dual-number (AD) reference at 1,000 random states.
+//!
+//! `AWD_REGENERATE=1 cargo test -p symbolic --test generated` rewrites
+//! `src/generated/thin.rs` after a change to the model code.
+
+mod common;
+
+use common::{Rng, model, vehicle};
+use symbolic::codegen::{self, fields};
+use symbolic::dynamics::{Evaluation, evaluate, state_derivative};
+use symbolic::{Evaluator, Inputs, Model, Options, TireShape};
+
+/// Path of the generated thin-disc file.
+const THIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin.rs");
+/// Command the file's header names.
+const REGENERATE: &str = "`AWD_REGENERATE=1 cargo test -p symbolic --test generated`";
+/// What the file holds.
+const THIN_WHAT: &str = "Thin-disc tires, no pitch constraint: M(q), the Lagrangian terms, \
+     T, V, p and the contact kinematics of dynamics::evaluate_ad.";
+/// Random states of the equality test.
+const STATES: usize = 1000;
+/// Relative agreement required of generated and AD (infinity norm) [-].
+const REL_TOL: f64 = 1e-12;
+/// Roll and steer bounds of the random states [rad].
+const ROLL_RAD: f64 = 0.9;
+const STEER_RAD: f64 = 0.6;
+/// Bound of the random input torques [N m].
+const TORQUE_NM: f64 = 200.0;
+
+fn with(m: &Model, evaluation: Evaluator) -> Model {
+    m.with_options(Options {
+        evaluation,
+        ..*m.options()
+    })
+}
+
+#[test]
+fn checked_in_file_is_what_the_generator_writes() {
+    let m = model(Options::default());
+    let text = codegen::emit(&codegen::record(&m), THIN_WHAT, REGENERATE);
+    if std::env::var_os("AWD_REGENERATE").is_some() {
+        std::fs::write(THIN, &text).expect("write the generated file");
+    }
+    let on_disk = std::fs::read_to_string(THIN).expect("read the generated file");
+    assert!(
+        on_disk == text,
+        "src/generated/thin.rs differs from the generator's output; run {REGENERATE}"
+    );
+}
+
+#[test]
+fn the_default_model_runs_the_generated_code() {
+    let m = model(Options::default());
+    assert!(m.uses_generated_evaluation());
+    assert!(!with(&m, Evaluator::Ad).uses_generated_evaluation());
+}
+
+#[test]
+fn uncovered_models_fall_back_to_ad() {
+    // Toroidal tires (another recording) and gravity off (V = 0: another
+    // structure) are not the generated file's; they take the AD path.
+    for options in [
+        Options::toroidal(),
+        Options {
+            tire_shape: TireShape::Toroidal,
+            ..Options::default()
+        },
+        Options {
+            gravity: false,
+            ..Options::default()
+        },
+    ] {
+        let m = model(options);
+        assert!(!m.uses_generated_evaluation(), "{options:?}");
+    }
+}
+
+#[test]
+fn a_vehicle_with_other_numbers_reuses_the_code_with_its_own_parameters() {
+    let mut v = vehicle();
+    v.rear_frame.mass *= 1.1;
+    v.geometry.b *= 0.95;
+    let m = Model::new(&v, Options::default());
+    assert!(m.uses_generated_evaluation());
+    agree(&m, 100, 11);
+}
+
+#[test]
+fn every_scalar_of_the_evaluation_is_an_output() {
+    let ev = Evaluation::<f64>::default();
+    let mut n = 0;
+    fields::visit(&ev, &mut |_, _| n += 1);
+    assert_eq!(n * 8, std::mem::size_of::<Evaluation<f64>>());
+}
+
+/// Generated and AD agree on the state derivative and on every scalar of
+/// the evaluation.
+fn agree(m: &Model, states: usize, seed: u64) {
+    let (gen_m, ad_m) = (with(m, Evaluator::Generated), with(m, Evaluator::Ad));
+    let mut rng = Rng(seed);
+    for n in 0..states {
+        let (q, qd) = rng.state(ROLL_RAD, STEER_RAD);
+        let u = Inputs {
+            tau_rear: rng.range(-TORQUE_NM, TORQUE_NM),
+            tau_front: rng.range(-TORQUE_NM, TORQUE_NM),
+            tau_steer: rng.range(-TORQUE_NM, TORQUE_NM) * 0.1,
+        };
+        let x: [f64; 14] = std::array::from_fn(|i| if i < 7 { q[i] } else { qd[i - 7] });
+        let (g, a) = (state_derivative(&gen_m, &x, &u), state_derivative(&ad_m, &x, &u));
+        close(&g, &a, &format!("state derivative at state {n}"));
+        let (eg, ea) = (evaluate(&gen_m, &q, &qd), evaluate(&ad_m, &q, &qd));
+        let (mut vg, mut va) = (Vec::new(), Vec::new());
+        fields::visit(&eg, &mut |_, x| vg.push(x));
+        fields::visit(&ea, &mut |_, x| va.push(x));
+        close(&vg, &va, &format!("evaluation at state {n}"));
+    }
+}
+
+/// Every element within `REL_TOL` of the AD value, relative to the largest
+/// AD value of the vector.
+fn close(g: &[f64], a: &[f64], what: &str) {
+    let scale = a.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+    let err = g.iter().zip(a).fold(0.0f64, |s, (x, y)| s.max((x - y).abs()));
+    assert!(
+        err <= REL_TOL * scale,
+        "{what}: generated and AD differ by {err:e} (scale {scale:e})"
+    );
+}
+
+#[test]
+fn generated_and_ad_agree_at_a_thousand_random_states() {
+    agree(&model(Options::default()), STATES, 10);
+}
