@@ -28,7 +28,13 @@ fn with_arrays(phi: Dual64, delta: Dual64, qd: [Dual64; 4]) -> Dual64 {
     let r4 = vec3::matmul(&r3, &vec3::rot_z(sd, cd));
     let gr = mul(&r2, lift([0.0, 0.0, -H]));
     let h = mul(&r3, lift([A, 0.0, 0.0]));
-    let gf = add(h, add(mul(&r3, lift([0.0, 0.0, -F])), mul(&r4, lift([E, 0.0, 0.0]))));
+    let gf = add(
+        h,
+        add(
+            mul(&r3, lift([0.0, 0.0, -F])),
+            mul(&r4, lift([E, 0.0, 0.0])),
+        ),
+    );
     let z = Dual64::from(0.0);
     let v_a = [qd[0], z, z];
     let omega_r = [qd[1], z, qd[2]];
@@ -82,7 +88,9 @@ fn benches(c: &mut Criterion) {
     let delta = Dual64::from(0.05);
     let qd = [15.0, 0.1, 0.075, 0.01].map(Dual64::from);
     let (a, n) = (with_arrays(phi, delta, qd), with_nalgebra(phi, delta, qd));
-    assert!((a.re - n.re).abs() <= 1e-9 * a.re.abs() && (a.eps - n.eps).abs() <= 1e-9 * a.eps.abs());
+    assert!(
+        (a.re - n.re).abs() <= 1e-9 * a.re.abs() && (a.eps - n.eps).abs() <= 1e-9 * a.eps.abs()
+    );
     c.bench_function("kinematics_chain/vec3", |b| {
         b.iter(|| with_arrays(black_box(phi), black_box(delta), black_box(qd)))
     });

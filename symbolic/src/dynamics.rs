@@ -25,8 +25,8 @@ use vehicle::Scalar;
 use crate::coords::{DELTA, N_DOF, PHI, PSI};
 use crate::energy::{kinetic, kinetic_form, potential};
 use crate::forces::{self, Contact};
-use crate::kinematics::{Pose, Rates, pose, rates};
 use crate::generated;
+use crate::kinematics::{Pose, Rates, pose, rates};
 use crate::model::{Evaluator, ForceModel};
 use crate::{Inputs, Model};
 
@@ -74,10 +74,11 @@ fn evaluate_generated<S: Scalar>(
     let q = (q as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
     let qd = (qd as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
     let k = m.generated_params()?;
+    let x: [f64; 2 * N_DOF] = std::array::from_fn(|i| if i < N_DOF { q[i] } else { qd[i - N_DOF] });
     let mut slot: Option<Evaluation<S>> = None;
     let out = (&mut slot as &mut dyn Any).downcast_mut::<Option<Evaluation<f64>>>()?;
     let mut ev = Evaluation::default();
-    generated::thin::evaluate(k, q, qd, &mut ev);
+    generated::thin::evaluate(k, &x, &mut ev);
     *out = Some(ev);
     slot
 }
@@ -140,17 +141,27 @@ pub fn generalized_forces<S: Scalar>(
     ev: &Evaluation<S>,
     u: &Inputs,
 ) -> ([S; N_DOF], [Contact<S>; 2]) {
-    let loads = forces::loads(m, q, &ev.pose, &ev.rates);
-    let c = forces::contacts(m, q, &ev.pose, &ev.rates, loads);
-    let drag = forces::drag(m, &ev.rates);
-    let mut qf = match m.options.forces {
-        ForceModel::Exact => forces::exact(m, &ev.unit, &c, drag),
-        ForceModel::Paper => forces::paper(m, q, &c, drag),
-    };
+    let (mut qf, c) = passive_forces(m, q, ev);
     let qi = forces::inputs(m, qd, u);
     for (a, b) in qf.iter_mut().zip(qi) {
         *a += b;
     }
+    (qf, c)
+}
+
+/// Generalized forces of the tires and the drag, with the contacts used.
+pub fn passive_forces<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    ev: &Evaluation<S>,
+) -> ([S; N_DOF], [Contact<S>; 2]) {
+    let loads = forces::loads(m, q, &ev.pose, &ev.rates);
+    let c = forces::contacts(m, q, &ev.pose, &ev.rates, loads);
+    let drag = forces::drag(m, &ev.rates);
+    let qf = match m.options.forces {
+        ForceModel::Exact => forces::exact(m, &ev.unit, &c, drag),
+        ForceModel::Paper => forces::paper(m, q, &c, drag),
+    };
     (qf, c)
 }
 
@@ -191,10 +202,86 @@ pub fn accelerations<S: Scalar>(
     (solve_spd(&ev.mass, &rhs), c, ev)
 }
 
+/// What the simulator's right-hand side needs at (q, q̇) under u.
+#[derive(Debug, Clone, Copy)]
+pub struct Rhs<S> {
+    /// Accelerations q̈.
+    pub qdd: [S; N_DOF],
+    /// The contacts used.
+    pub contacts: [Contact<S>; 2],
+    /// Mass matrix M(q).
+    pub mass: [[S; N_DOF]; N_DOF],
+    /// Velocity of A [m/s].
+    pub v_a: [S; 3],
+}
+
+/// [`accelerations`] reduced to [`Rhs`]. With the generated evaluation, by
+/// the generated right-hand side (`generated::thin_rhs`: M, the Lagrangian
+/// terms, the tire forces and the Cholesky solve in one straight line, the
+/// inputs' generalized forces entering as an argument).
+pub fn rhs<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF], u: &Inputs) -> Rhs<S> {
+    let qi = forces::inputs(m, qd, u);
+    if m.options.evaluation == Evaluator::Generated
+        && let Some(r) = rhs_generated(m, q, qd, &qi)
+    {
+        return r;
+    }
+    rhs_with_input_forces(m, q, qd, &qi)
+}
+
+/// [`Rhs`] with the inputs' generalized forces `qi` given (the function the
+/// generated right-hand side is recorded from).
+pub fn rhs_with_input_forces<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    qd: &[S; N_DOF],
+    qi: &[S; N_DOF],
+) -> Rhs<S> {
+    let ev = evaluate(m, q, qd);
+    let (mut f, contacts) = passive_forces(m, q, &ev);
+    for (a, b) in f.iter_mut().zip(qi) {
+        *a += *b;
+    }
+    for (r, l) in f.iter_mut().zip(ev.lagrange) {
+        *r += l;
+    }
+    Rhs {
+        qdd: solve_spd(&ev.mass, &f),
+        contacts,
+        mass: ev.mass,
+        v_a: ev.rates.v_a,
+    }
+}
+
+/// The generated right-hand side, if `S` is `f64` and the model's structure
+/// is the generated one.
+fn rhs_generated<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    qd: &[S; N_DOF],
+    qi: &[S; N_DOF],
+) -> Option<Rhs<S>> {
+    let q = (q as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
+    let qd = (qd as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
+    let qi = (qi as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
+    let k = m.generated_rhs_params()?;
+    let x: [f64; 3 * N_DOF] = std::array::from_fn(|i| match i / N_DOF {
+        0 => q[i],
+        1 => qd[i - N_DOF],
+        _ => qi[i - 2 * N_DOF],
+    });
+    let mut slot: Option<Rhs<S>> = None;
+    let out = (&mut slot as &mut dyn Any).downcast_mut::<Option<Rhs<f64>>>()?;
+    let mut r = crate::codegen::fields::zero_rhs();
+    generated::thin_rhs::evaluate(k, &x, &mut r);
+    *out = Some(r);
+    slot
+}
+
 /// State derivative (q̇, q̈) as a flat 14-vector.
 pub fn state_derivative<S: Scalar>(m: &Model, x: &[S; 2 * N_DOF], u: &Inputs) -> [S; 2 * N_DOF] {
     let q: [S; N_DOF] = std::array::from_fn(|i| x[i]);
     let qd: [S; N_DOF] = std::array::from_fn(|i| x[N_DOF + i]);
-    let (qdd, _, _) = accelerations(m, &q, &qd, u);
+    let qdd = rhs(m, &q, &qd, u).qdd;
     std::array::from_fn(|i| if i < N_DOF { qd[i] } else { qdd[i - N_DOF] })
 }

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use vehicle::{Axle, Vehicle};
 
 use crate::coords::{N_DOF, State, THETA_F, THETA_R, X};
-use crate::generated::thin;
+use crate::generated::{thin, thin_rhs};
 
 /// How the tire forces and moments enter the equations of motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -168,7 +168,10 @@ pub struct Model {
 /// generated code does not cover it. A cache: models compare equal
 /// whatever its state.
 #[derive(Debug, Clone, Default)]
-struct GeneratedParams(OnceLock<Option<Box<[f64; thin::N_PARAMS]>>>);
+struct GeneratedParams {
+    evaluation: OnceLock<Option<Box<[f64; thin::N_PARAMS]>>>,
+    rhs: OnceLock<Option<Box<[f64; thin_rhs::N_PARAMS]>>>,
+}
 
 impl PartialEq for GeneratedParams {
     fn eq(&self, _: &Self) -> bool {
@@ -197,15 +200,26 @@ impl Model {
     /// Whether [`crate::dynamics::evaluate`] runs the generated code for
     /// `f64` (the options ask for it and the code covers this model).
     pub fn uses_generated_evaluation(&self) -> bool {
-        self.options.evaluation == Evaluator::Generated && self.generated_params().is_some()
+        self.options.evaluation == Evaluator::Generated
+            && self.generated_params().is_some()
+            && self.generated_rhs_params().is_some()
     }
 
     /// Parameters of the generated evaluation, `None` if it does not cover
     /// this model (recorded on the first call).
     pub(crate) fn generated_params(&self) -> Option<&[f64; thin::N_PARAMS]> {
         self.generated
-            .0
+            .evaluation
             .get_or_init(|| crate::codegen::params(self))
+            .as_deref()
+    }
+
+    /// Parameters of the generated right-hand side, `None` if it does not
+    /// cover this model (recorded on the first call).
+    pub(crate) fn generated_rhs_params(&self) -> Option<&[f64; thin_rhs::N_PARAMS]> {
+        self.generated
+            .rhs
+            .get_or_init(|| crate::codegen::rhs_params(self))
             .as_deref()
     }
 

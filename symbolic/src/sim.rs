@@ -293,13 +293,14 @@ impl<'m> Simulator<'m> {
         let mut f = |x: &[f64; 2 * N_DOF]| {
             let q: [f64; N_DOF] = std::array::from_fn(|i| x[i]);
             let qd: [f64; N_DOF] = std::array::from_fn(|i| x[N_DOF + i]);
-            let (qdd, contacts, ev) = dynamics::accelerations(model, &q, &qd, inputs);
+            let r = dynamics::rhs(model, &q, &qd, inputs);
+            let qdd = r.qdd;
             if continuous {
                 last = Some(LastEvaluation {
                     x: *x,
-                    mass: ev.mass,
-                    v_a: ev.rates.v_a,
-                    contacts,
+                    mass: r.mass,
+                    v_a: r.v_a,
+                    contacts: r.contacts,
                 });
             }
             std::array::from_fn(|i| if i < N_DOF { qd[i] } else { qdd[i - N_DOF] })

@@ -9,13 +9,18 @@ mod common;
 
 use common::{Rng, model, vehicle};
 use symbolic::codegen::{self, fields};
-use symbolic::dynamics::{Evaluation, evaluate, state_derivative};
+use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, state_derivative};
 use symbolic::{Evaluator, Inputs, Model, Options, TireShape};
 
 /// Path of the generated thin-disc file.
 const THIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin.rs");
 /// Command the file's header names.
 const REGENERATE: &str = "`AWD_REGENERATE=1 cargo test -p symbolic --test generated`";
+/// Path of the generated right-hand-side file.
+const THIN_RHS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin_rhs.rs");
+/// What the right-hand-side file holds.
+const THIN_RHS_WHAT: &str = "Thin-disc tires, no pitch constraint, default options: \
+     dynamics::rhs_with_input_forces (q̈ by Cholesky, the contacts, M, v_A) at x = (q, q̇, Q_inputs).";
 /// What the file holds.
 const THIN_WHAT: &str = "Thin-disc tires, no pitch constraint: M(q), the Lagrangian terms, \
      T, V, p and the contact kinematics of dynamics::evaluate_ad.";
@@ -37,17 +42,33 @@ fn with(m: &Model, evaluation: Evaluator) -> Model {
 }
 
 #[test]
-fn checked_in_file_is_what_the_generator_writes() {
+fn checked_in_files_are_what_the_generator_writes() {
     let m = model(Options::default());
-    let text = codegen::emit(&codegen::record(&m), THIN_WHAT, REGENERATE);
-    if std::env::var_os("AWD_REGENERATE").is_some() {
-        std::fs::write(THIN, &text).expect("write the generated file");
+    let (ev, rhs) = (codegen::record(&m), codegen::record_rhs(&m));
+    for (path, text) in [
+        (
+            THIN,
+            codegen::emit(
+                &ev,
+                "crate::dynamics::Evaluation<f64>",
+                THIN_WHAT,
+                REGENERATE,
+            ),
+        ),
+        (
+            THIN_RHS,
+            codegen::emit(&rhs, "crate::dynamics::Rhs<f64>", THIN_RHS_WHAT, REGENERATE),
+        ),
+    ] {
+        if std::env::var_os("AWD_REGENERATE").is_some() {
+            std::fs::write(path, &text).expect("write the generated file");
+        }
+        let on_disk = std::fs::read_to_string(path).expect("read the generated file");
+        assert!(
+            on_disk == text,
+            "{path} differs from the generator's output; run {REGENERATE}"
+        );
     }
-    let on_disk = std::fs::read_to_string(THIN).expect("read the generated file");
-    assert!(
-        on_disk == text,
-        "src/generated/thin.rs differs from the generator's output; run {REGENERATE}"
-    );
 }
 
 #[test]
@@ -93,6 +114,9 @@ fn every_scalar_of_the_evaluation_is_an_output() {
     let mut n = 0;
     fields::visit(&ev, &mut |_, _| n += 1);
     assert_eq!(n * 8, std::mem::size_of::<Evaluation<f64>>());
+    let mut n = 0;
+    fields::visit_rhs(&fields::zero_rhs(), &mut |_, _| n += 1);
+    assert_eq!(n * 8, std::mem::size_of::<Rhs<f64>>());
 }
 
 /// Generated and AD agree on the state derivative and on every scalar of
@@ -108,8 +132,16 @@ fn agree(m: &Model, states: usize, seed: u64) {
             tau_steer: rng.range(-TORQUE_NM, TORQUE_NM) * 0.1,
         };
         let x: [f64; 14] = std::array::from_fn(|i| if i < 7 { q[i] } else { qd[i - 7] });
-        let (g, a) = (state_derivative(&gen_m, &x, &u), state_derivative(&ad_m, &x, &u));
+        let (g, a) = (
+            state_derivative(&gen_m, &x, &u),
+            state_derivative(&ad_m, &x, &u),
+        );
         close(&g, &a, &format!("state derivative at state {n}"));
+        let (rg, ra) = (rhs(&gen_m, &q, &qd, &u), rhs(&ad_m, &q, &qd, &u));
+        let (mut vg, mut va) = (Vec::new(), Vec::new());
+        fields::visit_rhs(&rg, &mut |_, x| vg.push(x));
+        fields::visit_rhs(&ra, &mut |_, x| va.push(x));
+        close(&vg, &va, &format!("right-hand side at state {n}"));
         let (eg, ea) = (evaluate(&gen_m, &q, &qd), evaluate(&ad_m, &q, &qd));
         let (mut vg, mut va) = (Vec::new(), Vec::new());
         fields::visit(&eg, &mut |_, x| vg.push(x));
@@ -119,14 +151,18 @@ fn agree(m: &Model, states: usize, seed: u64) {
 }
 
 /// Every element within `REL_TOL` of the AD value, relative to the largest
-/// AD value of the vector.
+/// AD value of the vector (a NaN on one side only is a difference).
 fn close(g: &[f64], a: &[f64], what: &str) {
+    assert_eq!(g.len(), a.len());
     let scale = a.iter().fold(0.0f64, |s, x| s.max(x.abs()));
-    let err = g.iter().zip(a).fold(0.0f64, |s, (x, y)| s.max((x - y).abs()));
-    assert!(
-        err <= REL_TOL * scale,
-        "{what}: generated and AD differ by {err:e} (scale {scale:e})"
-    );
+    assert!(scale.is_finite(), "{what}: the AD reference is not finite");
+    for (i, (x, y)) in g.iter().zip(a).enumerate() {
+        let d = (x - y).abs();
+        assert!(
+            d <= REL_TOL * scale,
+            "{what}, element {i}: generated {x:e}, AD {y:e} (scale {scale:e})"
+        );
+    }
 }
 
 #[test]

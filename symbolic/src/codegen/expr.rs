@@ -342,9 +342,16 @@ impl Expr {
             Some(id)
         });
         match folded {
+            // A node folded to the literal 0 has the value 0 (not, say,
+            // 0 · inf at the recording point).
+            Some(ZERO) => Self::zero_literal(),
             Some(id) => Self { id, val },
             None => Self::konst(val),
         }
+    }
+
+    fn zero_literal() -> Self {
+        Self { id: ZERO, val: 0.0 }
     }
 
     pub fn powi_expr(self, n: i32) -> Self {

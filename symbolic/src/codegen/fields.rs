@@ -1,9 +1,14 @@
 //! The scalars of an [`Evaluation`], each with the Rust place expression
 //! that names it (`mass[2][1]`, `pose.r2[0][1]`, `unit[3].v_gr[2]`): the
-//! outputs of the recording and the left-hand sides of the generated code.
+//! outputs of the recording and the left-hand sides of the generated code;
+//! the same for a right-hand side [`Rhs`].
 
-use crate::dynamics::Evaluation;
-use crate::kinematics::{Pose, Rates};
+use vehicle::tire::{Slip, TireForces};
+
+use crate::coords::N_DOF;
+use crate::dynamics::{Evaluation, Rhs};
+use crate::forces::Contact;
+use crate::kinematics::{Pose, Rates, TireFrame};
 
 /// Visit every scalar of `ev` with its place name relative to `ev`.
 pub fn visit<S: Copy>(ev: &Evaluation<S>, f: &mut dyn FnMut(String, S)) {
@@ -89,4 +94,71 @@ fn rates<S: Copy>(r: &Rates<S>, pre: &str, f: &mut dyn FnMut(String, S)) {
     f(format!("{pre}spin_r"), r.spin_r);
     f(format!("{pre}spin_f"), r.spin_f);
     f(format!("{pre}steer_rate"), r.steer_rate);
+}
+
+/// Visit every scalar of a right-hand side with its place name.
+pub fn visit_rhs<S: Copy>(r: &Rhs<S>, f: &mut dyn FnMut(String, S)) {
+    for (i, &x) in r.qdd.iter().enumerate() {
+        f(format!("qdd[{i}]"), x);
+    }
+    for (k, c) in r.contacts.iter().enumerate() {
+        let pre = format!("contacts[{k}].");
+        vector(&c.frame.x_t, format!("{pre}frame.x_t"), f);
+        vector(&c.frame.y_t, format!("{pre}frame.y_t"), f);
+        f(format!("{pre}frame.camber"), c.frame.camber);
+        f(format!("{pre}slip.lambda"), c.slip.lambda);
+        f(format!("{pre}slip.alpha"), c.slip.alpha);
+        f(format!("{pre}slip.camber"), c.slip.camber);
+        f(format!("{pre}vx"), c.vx);
+        f(format!("{pre}load"), c.load);
+        let t = &c.forces;
+        for (name, x) in [
+            ("x", t.x),
+            ("y", t.y),
+            ("mx", t.mx),
+            ("mz", t.mz),
+            ("trail", t.trail),
+            ("sigma", t.sigma),
+        ] {
+            f(format!("{pre}forces.{name}"), x);
+        }
+    }
+    for (i, row) in r.mass.iter().enumerate() {
+        for (j, &x) in row.iter().enumerate() {
+            f(format!("mass[{i}][{j}]"), x);
+        }
+    }
+    vector(&r.v_a, "v_a".into(), f);
+}
+
+/// A right-hand side of zeros, for the generated code to fill.
+pub fn zero_rhs() -> Rhs<f64> {
+    let contact = Contact {
+        frame: TireFrame {
+            x_t: [0.0; 3],
+            y_t: [0.0; 3],
+            camber: 0.0,
+        },
+        slip: Slip {
+            lambda: 0.0,
+            alpha: 0.0,
+            camber: 0.0,
+        },
+        vx: 0.0,
+        load: 0.0,
+        forces: TireForces {
+            x: 0.0,
+            y: 0.0,
+            mx: 0.0,
+            mz: 0.0,
+            trail: 0.0,
+            sigma: 0.0,
+        },
+    };
+    Rhs {
+        qdd: [0.0; N_DOF],
+        contacts: [contact; 2],
+        mass: [[0.0; N_DOF]; N_DOF],
+        v_a: [0.0; 3],
+    }
 }

@@ -14,6 +14,10 @@
 //! signature) is the one the file was generated from; otherwise the AD path
 //! runs.
 //!
+//! The right-hand side the simulator integrates is recorded whole the same
+//! way ([`record_rhs`]: with the tire law, the drag and the Cholesky solve
+//! of M q̈ = f) into `generated/thin_rhs.rs`.
+//!
 //! `cargo test -p symbolic --test generated` regenerates the files and fails
 //! on any difference (`AWD_REGENERATE=1` writes them).
 
@@ -24,8 +28,8 @@ pub mod scalar;
 use std::fmt::Write;
 
 use crate::coords::N_DOF;
-use crate::dynamics::evaluate_ad;
-use crate::generated::thin;
+use crate::dynamics::{evaluate_ad, rhs_with_input_forces};
+use crate::generated::{thin, thin_rhs};
 use crate::model::{FrontContact, Model, TireShape};
 use expr::{Expr, Op, Tape, Un};
 
@@ -50,8 +54,8 @@ impl Recording {
 /// nodes carry; the thin-disc kinematics has no branch on them.
 pub fn record(m: &Model) -> Recording {
     expr::reset();
-    let q: [Expr; N_DOF] = std::array::from_fn(|i| Expr::var(i as u32, 0.0));
-    let qd: [Expr; N_DOF] = std::array::from_fn(|i| Expr::var((N_DOF + i) as u32, 0.0));
+    let x = inputs::<{ 2 * N_DOF }>();
+    let (q, qd) = (part(&x, 0), part(&x, 1));
     let ev = evaluate_ad(m, &q, &qd);
     let mut outputs = Vec::new();
     fields::visit(&ev, &mut |name, e: Expr| outputs.push((name, e.id)));
@@ -59,6 +63,31 @@ pub fn record(m: &Model) -> Recording {
         tape: expr::take(),
         outputs,
     }
+}
+
+/// Record the right-hand side [`rhs_with_input_forces`] of model `m`
+/// (evaluation, tire and drag forces, Cholesky solve) with the inputs q,
+/// q̇ and the inputs' generalized forces (ids 0..7, 7..14, 14..21).
+pub fn record_rhs(m: &Model) -> Recording {
+    expr::reset();
+    let x = inputs::<{ 3 * N_DOF }>();
+    let r = rhs_with_input_forces(m, &part(&x, 0), &part(&x, 1), &part(&x, 2));
+    let mut outputs = Vec::new();
+    fields::visit_rhs(&r, &mut |name, e: Expr| outputs.push((name, e.id)));
+    Recording {
+        tape: expr::take(),
+        outputs,
+    }
+}
+
+/// N recording inputs `x[i]`.
+fn inputs<const N: usize>() -> [Expr; N] {
+    std::array::from_fn(|i| Expr::var(i as u32, 0.0))
+}
+
+/// The `j`-th block of N_DOF inputs.
+fn part<const N: usize>(x: &[Expr; N], j: usize) -> [Expr; N_DOF] {
+    std::array::from_fn(|i| x[j * N_DOF + i])
 }
 
 /// Whether the options are those the generated thin-disc file covers
@@ -70,26 +99,43 @@ pub fn covers(m: &Model) -> bool {
 /// The parameters `k` of the generated thin-disc evaluation for model `m`,
 /// or `None` when its recording does not have the generated structure.
 pub fn params(m: &Model) -> Option<Box<[f64; thin::N_PARAMS]>> {
-    if !covers(m) {
-        return None;
-    }
-    let rec = record(m);
-    if rec.signature() != thin::SIGNATURE {
+    checked(covers(m).then(|| record(m))?, thin::SIGNATURE)
+}
+
+/// The parameters `k` of the generated thin-disc right-hand side for model
+/// `m`, or `None` when its recording does not have the generated structure.
+pub fn rhs_params(m: &Model) -> Option<Box<[f64; thin_rhs::N_PARAMS]>> {
+    checked(covers(m).then(|| record_rhs(m))?, thin_rhs::SIGNATURE)
+}
+
+/// The recording's parameters if its signature is `signature`.
+fn checked<const N: usize>(rec: Recording, signature: u64) -> Option<Box<[f64; N]>> {
+    if rec.signature() != signature {
         return None;
     }
     let k: Box<[f64]> = rec.tape.consts.into_boxed_slice();
     k.try_into().ok()
 }
 
-/// Straight-line Rust for a recording: `pub fn evaluate(k, q, qd, ev)`
-/// writing every scalar of the evaluation, with the signature and the
-/// parameter count as constants. `regenerate` is the command named in the
-/// file's header.
-pub fn emit(rec: &Recording, what: &str, regenerate: &str) -> String {
+/// Straight-line Rust for a recording: `pub fn evaluate(k, x, out)`
+/// writing every output into `out: &mut {out_type}`, with the signature and
+/// the parameter and input counts as constants. `regenerate` is the command
+/// named in the file's header.
+pub fn emit(rec: &Recording, out_type: &str, what: &str, regenerate: &str) -> String {
+    emit_outputs(rec, &rec.outputs, out_type, what, regenerate)
+}
+
+fn emit_outputs(
+    rec: &Recording,
+    outputs: &[(String, u32)],
+    out_type: &str,
+    what: &str,
+    regenerate: &str,
+) -> String {
     let nodes = &rec.tape.nodes;
     // Live nodes, from the outputs back.
     let mut live = vec![false; nodes.len()];
-    for o in &rec.outputs {
+    for o in outputs {
         live[o.1 as usize] = true;
     }
     for id in (0..nodes.len()).rev() {
@@ -105,6 +151,15 @@ pub fn emit(rec: &Recording, what: &str, regenerate: &str) -> String {
             _ => {}
         }
     }
+    // sin and cos of one operand, both live, are one sin_cos call.
+    let mut cos_of = std::collections::HashMap::new();
+    for (id, op) in nodes.iter().enumerate() {
+        if let Op::Un(Un::Cos, a) = *op
+            && live[id]
+        {
+            cos_of.insert(a, id);
+        }
+    }
     // Operand names: literals, inputs, parameters, or numbered temporaries.
     let mut name = vec![String::new(); nodes.len()];
     let mut body = String::new();
@@ -114,7 +169,21 @@ pub fn emit(rec: &Recording, what: &str, regenerate: &str) -> String {
             name[id] = l;
             continue;
         }
-        if !live[id] {
+        if !live[id] || !name[id].is_empty() {
+            continue;
+        }
+        if let Op::Un(Un::Sin, a) = *op
+            && let Some(&c) = cos_of.get(&a)
+            && c > id
+        {
+            name[id] = format!("v{temps}");
+            name[c] = format!("v{}", temps + 1);
+            temps += 2;
+            let _ = writeln!(
+                body,
+                "    let ({}, {}) = {}.sin_cos();",
+                name[id], name[c], name[a as usize]
+            );
             continue;
         }
         let rhs = expression(op, &name);
@@ -122,9 +191,21 @@ pub fn emit(rec: &Recording, what: &str, regenerate: &str) -> String {
         temps += 1;
         let _ = writeln!(body, "    let {} = {rhs};", name[id]);
     }
-    for (place, id) in &rec.outputs {
-        let _ = writeln!(body, "    ev.{place} = {};", name[*id as usize]);
+    for (place, id) in outputs {
+        let _ = writeln!(body, "    out.{place} = {};", name[*id as usize]);
     }
+    let n_inputs = nodes
+        .iter()
+        .filter_map(|op| match op {
+            Op::Var(i) => Some(*i as usize + 1),
+            _ => None,
+        })
+        .max()
+        .unwrap_or(0);
+    let (out_path, out_name) = match out_type.rsplit_once("::") {
+        Some((_, n)) => (out_type.split('<').next().unwrap_or(out_type), n),
+        None => (out_type, out_type),
+    };
     let mut out = String::new();
     let _ = write!(
         out,
@@ -133,20 +214,23 @@ pub fn emit(rec: &Recording, what: &str, regenerate: &str) -> String {
          // {what}\n\
          // {temps} operations, {} parameters, {} outputs.\n\
          \n\
-         use crate::dynamics::Evaluation;\n\
+         use {out_path};\n\
          \n\
-         /// Structure hash of the recording this file was generated from.\n\
+         /// Structure hash of the recording this file was generated from (all\n\
+         /// its outputs).\n\
          pub const SIGNATURE: u64 = {:#018x};\n\
          /// Number of parameters `k`.\n\
          pub const N_PARAMS: usize = {};\n\
+         /// Number of inputs `x`.\n\
+         pub const N_INPUTS: usize = {n_inputs};\n\
          \n\
-         /// Every scalar of the evaluation at (q, q̇) with parameters `k`.\n\
+         /// Every output at the inputs `x` with parameters `k`.\n\
          #[rustfmt::skip]\n\
-         #[allow(clippy::all, clippy::pedantic, unused_parens)]\n\
-         pub fn evaluate(k: &[f64; N_PARAMS], q: &[f64; 7], qd: &[f64; 7], ev: &mut Evaluation<f64>) {{\n\
+         #[allow(clippy::all, clippy::pedantic)]\n\
+         pub fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut {out_name}) {{\n\
          {body}}}\n",
         rec.tape.consts.len(),
-        rec.outputs.len(),
+        outputs.len(),
         rec.signature(),
         rec.tape.consts.len(),
     );
@@ -180,8 +264,7 @@ fn leaf(op: &Op) -> Option<String> {
     match *op {
         Op::Zero => Some("0.0".to_string()),
         Op::One => Some("1.0".to_string()),
-        Op::Var(i) if (i as usize) < N_DOF => Some(format!("q[{i}]")),
-        Op::Var(i) => Some(format!("qd[{}]", i as usize - N_DOF)),
+        Op::Var(i) => Some(format!("x[{i}]")),
         Op::Const(i) => Some(format!("k[{i}]")),
         _ => None,
     }

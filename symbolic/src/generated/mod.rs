@@ -2,3 +2,4 @@
 //! here are written by the generator and checked by a test, never edited.
 
 pub mod thin;
+pub mod thin_rhs;
