@@ -48,7 +48,8 @@ fn time(mut f: impl FnMut()) -> (f64, f64) {
     (wall, cpu)
 }
 
-fn closed_loop(m: &Model, trim: &Trim, target: &TrimTarget, period_s: f64) {
+/// One closed-loop run; the right-hand sides it evaluated.
+fn closed_loop(m: &Model, trim: &Trim, target: &TrimTarget, period_s: f64) -> u64 {
     let mut sim = Simulator::new(m, trim.state, SimConfig::default());
     for _ in 0..(RUN_S / period_s).round() as usize {
         let obs = sim.observe();
@@ -60,6 +61,7 @@ fn closed_loop(m: &Model, trim: &Trim, target: &TrimTarget, period_s: f64) {
         sim.advance(&u, period_s).expect("the turn runs");
     }
     black_box(sim.state().q);
+    sim.work().1
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -90,9 +92,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     });
     println!(
-        "| evaluation | measure | wall (min of {REPEATS}) | CPU (min of {REPEATS}) | real-time factor (CPU) |"
+        "| evaluation | measure | wall (min of {REPEATS}) | CPU (min of {REPEATS}) | real-time factor (CPU) | RHS per control interval |"
     );
-    println!("|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|");
     for (name, evaluation) in [("AD", Evaluator::Ad), ("generated", Evaluator::Generated)] {
         let m = model(evaluation);
         let (w, c) = time(|| {
@@ -102,17 +104,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         });
         let n = RHS_CALLS as f64;
         println!(
-            "| {name} | one RHS | {:.3} µs | {:.3} µs | |",
+            "| {name} | one RHS | {:.3} µs | {:.3} µs | | |",
             w / n * 1e6,
             c / n * 1e6
         );
         for (rate, period) in [("100 Hz", 1e-2), ("1 kHz", 1e-3)] {
-            let (w, c) = time(|| closed_loop(&m, &trim, &target, period));
+            let mut evaluations = 0;
+            let (w, c) = time(|| evaluations = closed_loop(&m, &trim, &target, period));
             println!(
-                "| {name} | 30 s turn, inputs at {rate} | {:.1} ms | {:.1} ms | {:.0}× |",
+                "| {name} | 30 s turn, inputs at {rate} | {:.1} ms | {:.1} ms | {:.0}× | {:.1} |",
                 w * 1e3,
                 c * 1e3,
-                RUN_S / c
+                RUN_S / c,
+                evaluations as f64 * period / RUN_S
             );
         }
     }

@@ -299,6 +299,7 @@ impl Expr {
         Self { id, val }
     }
 
+    /// `op(self)`, recorded (folded on a constant, −(−x) = x).
     pub fn unary(self, op: Un) -> Self {
         let val = op.eval(self.val);
         let folded = with(|t| {
@@ -316,6 +317,8 @@ impl Expr {
         }
     }
 
+    /// `self op other`, recorded (identities and constants folded,
+    /// commutative operands ordered).
     pub fn binary(self, op: Bin, other: Self) -> Self {
         let val = op.eval(self.val, other.val);
         let (a, b) = (self.id, other.id);
@@ -354,6 +357,7 @@ impl Expr {
         Self { id: ZERO, val: 0.0 }
     }
 
+    /// `self^n`, recorded.
     pub fn powi_expr(self, n: i32) -> Self {
         match n {
             0 => Self::konst(1.0),
