@@ -325,7 +325,16 @@ mod tests {
             3e7,
             f64::NAN,
         ];
-        let xs = [0.0, -0.0, 3.25, -1e-3, 1.0 / 3.0, f64::NAN, f64::INFINITY, 1e12];
+        let xs = [
+            0.0,
+            -0.0,
+            3.25,
+            -1e-3,
+            1.0 / 3.0,
+            f64::NAN,
+            f64::INFINITY,
+            1e12,
+        ];
         for &x in &xs {
             for &y in &xs {
                 for &z in &zs {
