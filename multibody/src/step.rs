@@ -3,20 +3,23 @@
 //! the tires, forces, the engine's step) and the failure checks on the
 //! bodies; a failing interval is rolled back.
 
+use rapier3d_f64::prelude::{MultibodyJointSet, RigidBodySet};
 use vehicle::WheelId;
 
 use crate::actuation::Inputs;
 use crate::attitude::roll_of;
 use crate::config::Suspension;
-use crate::engine::Sets;
 use crate::error::Failure;
 use crate::machine::{BOTTOMING_MARGIN_M, DIVERGENCE_RATE_RADPS, DIVERGENCE_SPEED_MPS, Machine};
 use crate::slip::{SlipState, relax};
 use crate::wheel::evaluate;
 
-/// State that a failing interval rolls back.
+/// State that a failing interval rolls back: of the world only the parts a
+/// step of the machine changes (its bodies and its multibody); the machine
+/// has no colliders, impulse joints or soft bodies, and nothing sleeps.
 struct Snapshot {
-    sets: Sets,
+    bodies: RigidBodySet,
+    multibody_joints: MultibodyJointSet,
     t: f64,
     slips: [SlipState; 2],
     airborne: [f64; 2],
@@ -36,7 +39,8 @@ impl Machine {
         let n = n.max(self.stiffness_substeps(dt, n));
         let h = dt / n as f64;
         let snapshot = Snapshot {
-            sets: self.engine.sets.clone(),
+            bodies: self.engine.sets.bodies.clone(),
+            multibody_joints: self.engine.sets.multibody_joints.clone(),
             t: self.t,
             slips: self.slips,
             airborne: self.airborne,
@@ -46,7 +50,8 @@ impl Machine {
         self.inputs = *inputs;
         for _ in 0..n {
             if let Err(f) = self.step(inputs, h) {
-                self.engine.sets = snapshot.sets;
+                self.engine.sets.bodies = snapshot.bodies;
+                self.engine.sets.multibody_joints = snapshot.multibody_joints;
                 self.t = snapshot.t;
                 self.slips = snapshot.slips;
                 self.airborne = snapshot.airborne;
