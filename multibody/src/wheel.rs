@@ -39,7 +39,9 @@ pub(crate) struct TireSetup {
 /// Where and how a tire touches the road now, before the tire law.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Touch {
+    /// Contact geometry, engine axes.
     pub contact: Contact,
+    /// Contact-point and slip velocities [m/s].
     pub kinematics: Kinematics,
     /// Radial spring-damper force, ≥ 0 [N].
     pub radial_force: f64,
@@ -54,14 +56,19 @@ pub(crate) struct Touch {
 /// Everything computed at one tire for the current state.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct WheelEval {
+    /// Contact geometry, engine axes.
     pub contact: Contact,
+    /// Contact-point and slip velocities [m/s].
     pub kinematics: Kinematics,
     /// Radial spring-damper force, ≥ 0 [N].
     pub radial_force: f64,
     /// Load given to the tire law [N].
     pub load: f64,
+    /// Slips the tire law was given (relaxed, or steady) [-].
     pub slip: SlipState,
+    /// The tire law's forces [N] and moments [N m], tire frame.
     pub forces: TireForces<f64>,
+    /// Friction scale of the road at the contact [-].
     pub mu: f64,
     /// Spin rate relative to the wheel's carrier θ̇ [rad/s].
     pub spin_rate: f64,
