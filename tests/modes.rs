@@ -69,7 +69,7 @@ fn equivalent_machine_has_the_symbolic_weave_wobble_and_capsize() {
             // off (10 m/s) while the machine's steering head carried
             // 0.06 kg m² more inertia than the file (raised by the split to
             // a physical tensor); with the file's front frame holding its
-            // parts (`paper_awd.toml`) the largest part error is 1.8 %.
+            // parts (`paper_awd.toml`) the largest part error is 1.85 %.
             let distance = (s.re - m.re).hypot(s.im - m.im);
             let modulus = s.re.hypot(s.im);
             let part = |a: f64, b: f64| 100.0 * (a - b).abs() / a.abs().max(ABS_TOL);

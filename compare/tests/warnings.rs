@@ -36,7 +36,7 @@ fn a_raised_remainder_inertia_is_reported_with_its_amounts() {
     let text = std::fs::read_to_string(fixture("vehicles/paper_awd.toml"))
         .unwrap()
         .replace(
-            "inertia = { xx = 3.24, yy = 3.58, zz = 0.58, xz = -0.03 }",
+            "inertia = { xx = 3.3, yy = 3.6, zz = 0.6 }",
             "inertia = { xx = 1.2338, yy = 1.2, zz = 0.442 }",
         );
     assert!(
@@ -105,9 +105,10 @@ fn a_frame_that_holds_its_parts_gives_no_warning() {
     let text = std::fs::read_to_string(fixture("vehicles/paper_awd.toml"))
         .unwrap()
         .replace(
-            "inertia = { xx = 3.24, yy = 3.58, zz = 0.58, xz = -0.03 }",
+            "inertia = { xx = 3.3, yy = 3.6, zz = 0.6 }",
             "inertia = { xx = 4.0, yy = 4.5, zz = 1.5 }",
         );
+    assert!(text.contains("xx = 4.0"), "the fixture's front inertia line moved");
     let v = Vehicle::from_toml_str(&text, Path::new("roomy.toml")).unwrap();
     let split = plant_split(&v);
     assert!(split.front_excess.iter().flatten().all(|&x| x == 0.0));
