@@ -10,9 +10,9 @@
 //! peak steer, trajectory ≤ 1 % of the distance travelled.
 
 use compare::Manoeuvre;
-use compare::multibody_plant::MultibodyPlant;
-use compare::plant::symbolic_plant;
+use compare::plant::multibody_plant::MultibodyPlant;
 use compare::run::{RunResult, STATUS_OK, run};
+use compare::symbolic_plant;
 use symbolic::sim::SimConfig;
 use symbolic::{Model, Options};
 use vehicle::Vehicle;

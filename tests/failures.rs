@@ -5,8 +5,8 @@
 use std::path::Path;
 
 use compare::Manoeuvre;
-use compare::plant::symbolic_plant;
 use compare::run::{STATUS_OK, run};
+use compare::symbolic_plant;
 use symbolic::sim::SimConfig;
 use symbolic::{Model, Options};
 use vehicle::Vehicle;

@@ -16,10 +16,10 @@
 use std::path::Path;
 
 use compare::Manoeuvre;
-use compare::comparison::compare;
-use compare::report::{MODELS, SuiteConfig, run_model};
+use compare::analysis::comparison::compare;
+use compare::analysis::steady_family::{FamilyRow, Steady, table};
 use compare::run::{RunResult, STATUS_OK};
-use compare::steady_family::{FamilyRow, Steady, table};
+use compare::suite::{MODELS, SuiteConfig, run_model};
 use vehicle::Vehicle;
 
 fn root() -> &'static Path {
@@ -74,7 +74,7 @@ fn assert_same_turn(rows: &[FamilyRow], symbolic: &str, multibody: &str) {
 #[test]
 fn the_family_agrees_where_its_physics_is_the_same() {
     let v = vehicle();
-    let thin = compare::report::workbench_symbolic_options();
+    let thin = compare::suite::workbench_symbolic_options();
     let rows = table(&v, &manoeuvre("steady_turn"), thin)
         .expect("the steady turn has speed and yaw-rate loops");
     for r in &rows {

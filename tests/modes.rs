@@ -2,7 +2,7 @@
 //! equivalence configuration the rapier machine, linearized numerically
 //! from its step map, has the paper model's weave, wobble and capsize.
 
-use compare::report::workbench_symbolic_options;
+use compare::suite::workbench_symbolic_options;
 use multibody::modes::{Mode as MbMode, Settings, analyse};
 use symbolic::Model;
 use symbolic::linearize::{self, Mode as SymMode};

@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use compare::regress;
-use compare::report::{Suite, SuiteConfig};
+use compare::suite::{Suite, SuiteConfig};
 
 #[test]
 fn the_paper_suite_matches_the_golden_results() {

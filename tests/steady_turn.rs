@@ -4,7 +4,7 @@
 //! model's own scale (the paper reports 0.4 N / 0.3 N m / 0.32 W for its own).
 
 use compare::Manoeuvre;
-use compare::steady_turn::verify;
+use compare::analysis::steady_turn::verify;
 use symbolic::sim::SimConfig;
 use symbolic::{Model, Options};
 use vehicle::Vehicle;

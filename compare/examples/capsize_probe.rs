@@ -20,10 +20,10 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use compare::manoeuvre::Manoeuvre;
-use compare::multibody_plant::MultibodyPlant;
-use compare::plant::symbolic_plant;
+use compare::plant::multibody_plant::MultibodyPlant;
 use compare::run;
+use compare::scenario::manoeuvre::Manoeuvre;
+use compare::symbolic_plant;
 use multibody::{Config, Suspension, TireLaw, TireLoads};
 use symbolic::sim::SimConfig;
 use symbolic::{Model, Options};
@@ -207,8 +207,8 @@ fn selected(only: Option<&str>, name: &str) -> bool {
 /// Run a manoeuvre or sweep file on every selected model.
 fn run_file(vehicle: &Vehicle, file: &str, only: Option<&str>) -> Result<()> {
     let text = std::fs::read_to_string(file).with_context(|| file.to_string())?;
-    let points: Vec<Manoeuvre> = if compare::awd::is_sweep_text(&text) {
-        let sw = compare::awd::SweepManoeuvre::from_file(file)?;
+    let points: Vec<Manoeuvre> = if compare::scenario::sweep::is_sweep_text(&text) {
+        let sw = compare::scenario::sweep::SweepManoeuvre::from_file(file)?;
         (0..sw.sweep.front_split.len())
             .filter_map(|i| sw.point(i))
             .collect()

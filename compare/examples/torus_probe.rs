@@ -1,7 +1,7 @@
 //! Probe: steady-turn wheel signals of the symbolic toroidal trim against the
 //! torus-equivalent multibody (diagnostic, not part of the suite).
 use compare::Manoeuvre;
-use compare::multibody_plant::MultibodyPlant;
+use compare::plant::multibody_plant::MultibodyPlant;
 use compare::run::run;
 use symbolic::trim::{TrimTarget, solve};
 use symbolic::{Model, Options};
@@ -74,7 +74,7 @@ fn main() {
         avg(&|s| s.observation.steer).to_degrees(),
         avg(&|s| s.inputs.tau_steer)
     );
-    type W = fn(&compare::run::Sample) -> symbolic::sim::WheelSignals;
+    type W = fn(&compare::run::Sample) -> compare::WheelSignals;
     let wheels: [(&str, W); 2] = [
         ("rear", |s| s.observation.rear),
         ("front", |s| s.observation.front),

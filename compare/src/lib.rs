@@ -1,49 +1,44 @@
 //! Manoeuvres, the rider, runs and their outputs: the comparison workbench
-//! shared by the symbolic model and (later) the multibody model.
+//! shared by the symbolic model and the multibody machine.
 //!
-//! A [`Manoeuvre`] (TOML, [`manoeuvre`]) says what the inputs and the rider
-//! do over time; [`run::run`] drives any [`Plant`] through it at the control
-//! rate and records samples at the output rate; [`output`] writes them as CSV
-//! and JSON, atomically. [`steady_turn`] is the paper's Sec. VII
-//! verification that `awd reproduce` runs.
+//! The crate is in rooms, each a folder whose `mod.rs` says its job and what
+//! it may use (`docs/architecture.md` draws the data flow):
+//!
+//! | room | holds |
+//! |---|---|
+//! | [`scenario`] | what is asked: the [`Manoeuvre`] file, [`Profile`]s, the [`Rider`], the road, sweeps, ranges, budgets |
+//! | [`observation`] | the signals every plant reports |
+//! | [`plant`] | the [`Plant`] trait, the symbolic and multibody adapters, the control tick |
+//! | [`run`] | the loop: [`run::run`] drives a plant through a manoeuvre |
+//! | [`analysis`] | what the runs mean: errors, metrics, steady turn, family, AWD, loci |
+//! | [`suite`] | which manoeuvres on which models (a table), the parallel runner, the summary |
+//! | [`report`] | everything written: figures, Markdown, `summary.json`, CSV, MCAP |
+//! | [`regress`] | the golden-file gate |
 //!
 //! SI units and radians throughout; degrees appear only in reports, in fields
 //! named `_deg`.
 
 #![warn(missing_docs)]
 
-pub mod awd;
-pub mod budget;
-pub mod comparison;
-pub mod controls;
-pub mod family_modes;
-pub mod family_report;
-pub mod figures;
-pub mod manoeuvre;
-pub mod mcap_log;
-pub mod modal_report;
-pub mod multibody_locus;
-pub mod multibody_plant;
-pub mod output;
+pub mod analysis;
+pub mod observation;
+pub mod parallel;
 pub mod plant;
-pub mod profile;
-pub mod ranges;
 pub mod regress;
 pub mod report;
-pub mod rider;
-pub mod road_file;
 pub mod run;
-pub mod sha256;
+pub mod scenario;
 pub mod signals;
-pub mod staging;
-pub mod steady_family;
-pub mod steady_turn;
-pub mod trim_report;
+pub mod suite;
 
-pub use controls::Controls;
-pub use manoeuvre::{Manoeuvre, ManoeuvreError};
-pub use output::OutputError;
+pub use observation::{Observation, WheelSignals};
+pub use plant::controls::Controls;
+pub use plant::multibody_plant::MultibodyPlant;
+pub use plant::symbolic_plant::{initial_state, symbolic_plant};
 pub use plant::{Plant, RunFailure};
-pub use profile::Profile;
-pub use rider::{Pi, Pid, Rider};
+pub use report::OutputError;
 pub use run::{RunResult, RunSummary, Sample};
+pub use scenario::manoeuvre::{Manoeuvre, ManoeuvreError};
+pub use scenario::profile::Profile;
+pub use scenario::rider::{Pi, Pid, Rider};
+pub use suite::{Suite, SuiteConfig};

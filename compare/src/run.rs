@@ -3,14 +3,14 @@
 
 use std::time::Instant;
 
+use crate::observation::Observation;
 use serde::{Deserialize, Serialize};
 use symbolic::balance::{self, Balance};
-use symbolic::sim::Observation;
 use symbolic::{Inputs, Model, State};
 
-use crate::controls::Controls;
-use crate::manoeuvre::Manoeuvre;
+use crate::plant::controls::Controls;
 use crate::plant::{Plant, RunFailure};
+use crate::scenario::manoeuvre::Manoeuvre;
 
 /// Status of a run that reached the end of the manoeuvre.
 pub const STATUS_OK: &str = "ok";

@@ -6,11 +6,12 @@ mod common;
 use std::path::Path;
 
 use common::{fixture, observation};
-use compare::awd::{
-    PeakSlip, SlipEnergy, SweepManoeuvre, SweepPoint, findings, handling_ratio, mean_curvature,
-    peak_rear_slip, slip_energy, slip_power_w,
+use compare::analysis::awd::{
+    PeakSlip, SlipEnergy, SweepPoint, findings, handling_ratio, mean_curvature, peak_rear_slip,
+    slip_energy, slip_power_w,
 };
-use compare::report::Entry;
+use compare::scenario::sweep::SweepManoeuvre;
+use compare::suite::Entry;
 use compare::{ManoeuvreError, Sample};
 use symbolic::Inputs;
 

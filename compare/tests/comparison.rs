@@ -5,7 +5,7 @@ mod common;
 
 use common::observation;
 use compare::Sample;
-use compare::comparison::{
+use compare::analysis::comparison::{
     ComparisonError, Trace, common_time_base, compare, signal_error, wrap_angle,
 };
 use symbolic::Inputs;

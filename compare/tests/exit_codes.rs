@@ -157,7 +157,7 @@ fn linearize_reports_a_failing_speed_and_carries_on() {
     assert!(stderr(&o).contains("300 m/s"), "{}", stderr(&o));
 }
 
-/// Reference: the documented budgets of `compare::budget` and the input
+/// Reference: the documented budgets of `compare::scenario::budget` and the input
 /// ranges of `docs/input-ranges.md`. The examples (`duration_s =
 /// 1e7` grew memory for ever, `control_rate_hz = 1e6` ran for minutes) are
 /// now outside their fields' ranges and refused by name; values inside the

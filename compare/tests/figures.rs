@@ -6,8 +6,8 @@ mod common;
 use std::path::Path;
 
 use common::Scratch;
-use compare::figures::paper::{self, RollSteer, RootLocusPoint};
-use compare::figures::{Figure, FigureError, Panel, Series, render, render_both};
+use compare::report::figures::paper::{self, RollSteer, RootLocusPoint};
+use compare::report::figures::{Figure, FigureError, Panel, Series, render, render_both};
 use symbolic::linearize::Mode;
 
 /// Two sine-like series over 0-30 s.

@@ -8,8 +8,8 @@
 
 use std::path::Path;
 
-use compare::awd::SweepManoeuvre;
-use compare::manoeuvre::Manoeuvre;
+use compare::scenario::manoeuvre::Manoeuvre;
+use compare::scenario::sweep::SweepManoeuvre;
 use vehicle::Vehicle;
 use vehicle::ranges::{markdown_rows, vehicle_ranges};
 
@@ -29,7 +29,7 @@ fn the_docs_list_exactly_the_enforced_ranges() {
     )
     .unwrap();
     let mut rows = markdown_rows(&vehicle_ranges());
-    rows.extend(markdown_rows(&compare::ranges::manoeuvre_ranges()));
+    rows.extend(markdown_rows(&compare::scenario::ranges::manoeuvre_ranges()));
     let missing: Vec<&String> = rows.iter().filter(|r| !doc.contains(r.as_str())).collect();
     assert!(
         missing.is_empty(),

@@ -7,10 +7,10 @@ use std::path::Path;
 
 use common::fixture;
 use compare::Profile;
-use compare::manoeuvre::{
-    DEFAULT_CONTROL_RATE_HZ, DEFAULT_YAW_RATE_SIGN, Manoeuvre, ManoeuvreError,
+use compare::scenario::manoeuvre::{DEFAULT_CONTROL_RATE_HZ, Manoeuvre, ManoeuvreError};
+use compare::scenario::rider::{
+    DEFAULT_YAW_RATE_SIGN, PAPER_SPEED_KI, PAPER_SPEED_KP, PAPER_YAW_RATE_KI, PAPER_YAW_RATE_KP,
 };
-use compare::rider::{PAPER_SPEED_KI, PAPER_SPEED_KP, PAPER_YAW_RATE_KI, PAPER_YAW_RATE_KP};
 
 const FILE: &str = "fixtures/manoeuvres/x.toml";
 

@@ -2,11 +2,11 @@
 
 use std::path::Path;
 
-use compare::manoeuvre::Manoeuvre;
+use compare::scenario::manoeuvre::Manoeuvre;
 use symbolic::TireShape;
 
 /// A minimal valid manoeuvre with `extra` top-level keys.
-fn parse(extra: &str) -> Result<Manoeuvre, compare::manoeuvre::ManoeuvreError> {
+fn parse(extra: &str) -> Result<Manoeuvre, compare::scenario::manoeuvre::ManoeuvreError> {
     let text = format!(
         "name = \"t\"\ndescription = \"d\"\nduration_s = 2.0\noutput_rate_hz = 100.0\n{extra}\n\
          [initial]\nspeed_mps = 15.0\n"

@@ -7,12 +7,12 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use common::{Scratch, fixture};
-use compare::comparison::compare;
-use compare::mcap_log::{
+use compare::analysis::comparison::compare;
+use compare::report::mcap_log::{
     ERRORS_TOPIC, ErrorLog, MESSAGE_ENCODING, McapLogError, ModelLog, SCHEMA_ENCODING, mcap_bytes,
     write_mcap,
 };
-use compare::plant::symbolic_plant;
+use compare::symbolic_plant;
 use compare::{Manoeuvre, Sample, run};
 use serde_json::Value;
 use symbolic::sim::SimConfig;

@@ -17,12 +17,12 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use compare::awd::{SweepManoeuvre, is_sweep_text};
-use compare::manoeuvre::{Manoeuvre, ManoeuvreError};
-use compare::multibody_plant::MultibodyPlant;
-use compare::plant::symbolic_plant;
-use compare::report::parallel_map;
+use compare::parallel::parallel_map;
+use compare::plant::multibody_plant::MultibodyPlant;
 use compare::run::{self, RunResult, STATUS_OK};
+use compare::scenario::manoeuvre::{Manoeuvre, ManoeuvreError};
+use compare::scenario::sweep::{SweepManoeuvre, is_sweep_text};
+use compare::symbolic_plant;
 use symbolic::sim::SimConfig;
 use symbolic::trim::{TrimTarget, solve};
 use symbolic::{Model, Options, linearize};

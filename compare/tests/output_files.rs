@@ -3,7 +3,7 @@
 mod common;
 
 use common::{Scratch, observation};
-use compare::output::{
+use compare::report::output::{
     self, BALANCE_COLUMNS, OutputError, SUMMARY_FILE, TIMESERIES_FILE, timeseries_csv,
     timeseries_header,
 };

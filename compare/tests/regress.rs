@@ -11,10 +11,8 @@ use std::sync::OnceLock;
 
 use common::{Scratch, fixture, repo_root};
 use compare::regress::{self, GOLDEN_DIR, Verdict, golden_path, read_golden, tolerance_for};
-use compare::report::{
-    self, FIGURES_DIR, MCAP_FILE, REPORT_FILE, ReportError, SUMMARY_FILE, Suite, SuiteConfig,
-    SuiteRun, SuiteSummary,
-};
+use compare::report::{self, FIGURES_DIR, MCAP_FILE, REPORT_FILE, SUMMARY_FILE};
+use compare::suite::{self, Suite, SuiteConfig, SuiteError, SuiteRun, SuiteSummary};
 
 /// The paper suite, run once for this test binary.
 fn paper_run() -> &'static SuiteRun {
@@ -32,7 +30,7 @@ fn blessed(name: &str) -> Scratch {
     let written = regress::bless(&paper_run().summary, dir.path()).unwrap();
     assert_eq!(
         written.len(),
-        report::SUITE_FILES.len() + 1,
+        suite::SUITE_FILES.len() + 1,
         "one per manoeuvre + root locus"
     );
     dir
@@ -41,7 +39,7 @@ fn blessed(name: &str) -> Scratch {
 #[test]
 fn the_paper_suite_completes_every_run() {
     let s = &paper_run().summary;
-    assert_eq!(s.models, report::MODELS);
+    assert_eq!(s.models, suite::MODELS);
     // Every model completes every run (issue 7): no model is excused.
     let failed: Vec<String> = s
         .manoeuvres
@@ -55,8 +53,8 @@ fn the_paper_suite_completes_every_run() {
     // The chosen amplitudes on every model: mS in the linear range
     // (3-10 deg), MS beyond it (at least 25 deg).
     for (name, range) in [
-        (report::MINOR_STEER, 3.0..10.0),
-        (report::MAJOR_STEER, 25.0..45.0),
+        (suite::MINOR_STEER, 3.0..10.0),
+        (suite::MAJOR_STEER, 25.0..45.0),
     ] {
         for c in &by_name(name).cases {
             let peak = c.metrics.as_ref().unwrap().max_abs_roll_rad.to_degrees();
@@ -70,7 +68,7 @@ fn the_paper_suite_completes_every_run() {
     // Fig. 7: on the multibody machine the rear load rises and the front
     // falls while accelerating (the symbolic model keeps the paper's
     // constant loads).
-    let accel = by_name(report::ACCEL_IN_TURN);
+    let accel = by_name(suite::ACCEL_IN_TURN);
     let loads: Vec<f64> = accel
         .paper
         .iter()
@@ -145,7 +143,7 @@ fn small_suite(dir: &Path, vehicle: &Path) -> SuiteSummary {
 fn a_doubled_steering_damper_fails_exactly_the_metrics_it_moves() {
     let dir = Scratch::new("golden-damper");
     let root = repo_root();
-    let vehicle = root.join(report::DEFAULT_VEHICLE);
+    let vehicle = root.join(suite::DEFAULT_VEHICLE);
     let base = small_suite(dir.path(), &vehicle);
     let golden = dir.path().join("golden");
     regress::bless(&base, &golden).unwrap();
@@ -231,7 +229,7 @@ fn edit_golden(dir: &Path, name: &str, f: impl FnOnce(&mut regress::GoldenFile))
     let path = golden_path(dir, name);
     let mut g = read_golden(&path).unwrap();
     f(&mut g);
-    compare::output::write_json(&path, &g).unwrap();
+    compare::report::output::write_json(&path, &g).unwrap();
     path
 }
 
@@ -239,7 +237,7 @@ fn edit_golden(dir: &Path, name: &str, f: impl FnOnce(&mut regress::GoldenFile))
 fn a_perturbed_golden_value_fails_with_the_metric_named() {
     let dir = blessed("golden-perturbed");
     let metric = "-/symbolic/max_abs_roll_rad";
-    edit_golden(dir.path(), report::MINOR_STEER, |g| {
+    edit_golden(dir.path(), suite::MINOR_STEER, |g| {
         let v = g.metrics.get_mut(metric).expect("metric present");
         v.value *= 1.0 + 1.0e-3;
     });
@@ -248,12 +246,12 @@ fn a_perturbed_golden_value_fails_with_the_metric_named() {
     let failures = r.failures();
     assert_eq!(failures.len(), 1, "{}", r.markdown());
     assert_eq!(failures[0].name, metric);
-    assert_eq!(failures[0].file, report::MINOR_STEER);
+    assert_eq!(failures[0].file, suite::MINOR_STEER);
     assert_eq!(failures[0].verdict, Verdict::Fail);
     let md = r.markdown();
     assert!(md.contains(metric) && md.contains("**REGRESSION**"), "{md}");
     // Within tolerance passes.
-    edit_golden(dir.path(), report::MINOR_STEER, |g| {
+    edit_golden(dir.path(), suite::MINOR_STEER, |g| {
         let v = g.metrics.get_mut(metric).unwrap();
         v.value /= 1.0 + 1.0e-3;
         v.value *= 1.0 + 1.0e-8;
@@ -268,7 +266,7 @@ fn a_perturbed_golden_value_fails_with_the_metric_named() {
 #[test]
 fn status_changes_missing_metrics_and_missing_files_fail() {
     let dir = blessed("golden-status");
-    edit_golden(dir.path(), report::MAJOR_STEER, |g| {
+    edit_golden(dir.path(), suite::MAJOR_STEER, |g| {
         g.statuses.insert("-/symbolic".into(), "capsized".into());
         g.metrics.insert(
             "-/symbolic/only_in_golden_n".into(),
@@ -279,7 +277,7 @@ fn status_changes_missing_metrics_and_missing_files_fail() {
             },
         );
     });
-    std::fs::remove_file(golden_path(dir.path(), report::ACCEL_IN_TURN)).unwrap();
+    std::fs::remove_file(golden_path(dir.path(), suite::ACCEL_IN_TURN)).unwrap();
     let r = regress::check(&paper_run().summary, dir.path()).unwrap();
     assert!(!r.passed());
     let f = r.failures();
@@ -294,7 +292,7 @@ fn status_changes_missing_metrics_and_missing_files_fail() {
     assert!(
         r.unmatched_files
             .iter()
-            .any(|u| u.starts_with(report::ACCEL_IN_TURN))
+            .any(|u| u.starts_with(suite::ACCEL_IN_TURN))
     );
 }
 
@@ -335,7 +333,7 @@ fn the_same_inputs_give_bit_identical_results() {
         .summary
         .manoeuvres
         .iter()
-        .find(|m| m.name == report::MAJOR_STEER)
+        .find(|m| m.name == suite::MAJOR_STEER)
         .unwrap();
     assert_eq!(
         serde_json::to_string(&paper.cases).unwrap(),
@@ -375,8 +373,8 @@ fn the_outputs_are_written_with_report_and_figures() {
             .iter()
             .any(|f| f.ends_with("fig7_loads.svg"))
     );
-    assert!(out.join(report::MINOR_STEER).join(REPORT_FILE).is_file());
-    assert!(out.join(report::MINOR_STEER).join(MCAP_FILE).is_file());
+    assert!(out.join(suite::MINOR_STEER).join(REPORT_FILE).is_file());
+    assert!(out.join(suite::MINOR_STEER).join(MCAP_FILE).is_file());
     assert!(out.join("awd_vs_rwd/d2/symbolic/timeseries.csv").is_file());
     assert!(out.join("awd_vs_rwd/d2").join(MCAP_FILE).is_file());
     // summary.json holds the summary exactly (shortest round-trip numbers).
@@ -445,14 +443,14 @@ fn bad_inputs_are_refused_before_any_work() {
     cfg.models = vec!["adams".into()];
     assert!(matches!(
         Suite::load(cfg),
-        Err(ReportError::UnknownModel { .. })
+        Err(SuiteError::UnknownModel { .. })
     ));
     let mut cfg = SuiteConfig::single(&vehicle, &fixture("manoeuvres/minor_steer_torque.toml"));
     cfg.manoeuvre_files
         .push(fixture("manoeuvres/minor_steer_torque.toml"));
     assert!(matches!(
         Suite::load(cfg),
-        Err(ReportError::DuplicateName { .. })
+        Err(SuiteError::DuplicateName { .. })
     ));
     let dir = Scratch::new("sweep-empty");
     let empty = dir.path().join("empty_sweep.toml");

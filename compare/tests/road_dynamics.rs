@@ -4,7 +4,7 @@
 mod common;
 
 use common::fixture;
-use compare::multibody_plant::MultibodyPlant;
+use compare::plant::multibody_plant::MultibodyPlant;
 use compare::run::{self, STATUS_OK};
 use compare::{Manoeuvre, RunResult};
 use vehicle::Vehicle;

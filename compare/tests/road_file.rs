@@ -7,7 +7,7 @@ mod common;
 use std::path::Path;
 
 use common::{Scratch, fixture};
-use compare::road_file::{refuse_for_symbolic, road_of};
+use compare::scenario::manoeuvre::{refuse_for_symbolic, road_of};
 use compare::{Manoeuvre, ManoeuvreError};
 use multibody::road::Surface;
 

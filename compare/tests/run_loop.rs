@@ -6,7 +6,7 @@ mod common;
 use std::path::Path;
 
 use common::{ToyPlant, fixture, observation};
-use compare::controls::{Controls, split_drive};
+use compare::plant::controls::{Controls, split_drive};
 use compare::run::{self, STATUS_OK};
 use compare::{Manoeuvre, Rider};
 

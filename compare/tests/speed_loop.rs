@@ -9,9 +9,9 @@
 use std::path::Path;
 
 use compare::Manoeuvre;
-use compare::plant::symbolic_plant;
-use compare::rider::{PAPER_SPEED_KI, PAPER_SPEED_KP};
 use compare::run::{STATUS_OK, run};
+use compare::scenario::rider::{PAPER_SPEED_KI, PAPER_SPEED_KP};
+use compare::symbolic_plant;
 use symbolic::sim::SimConfig;
 use symbolic::{LoadModel, Model, Options};
 use vehicle::Vehicle;

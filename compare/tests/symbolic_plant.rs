@@ -4,11 +4,11 @@
 mod common;
 
 use common::fixture;
-use compare::manoeuvre::Initial;
-use compare::plant::{initial_state, symbolic_plant};
+use compare::analysis::steady_turn;
 use compare::run::{self, STATUS_OK};
-use compare::steady_turn;
+use compare::scenario::manoeuvre::Initial;
 use compare::{Manoeuvre, Plant, RunFailure};
+use compare::{initial_state, symbolic_plant};
 use symbolic::coords::{DELTA, PHI, PSI, THETA_R, X};
 use symbolic::sim::{Failure, SimConfig, StepLimit};
 use symbolic::{Model, Options};

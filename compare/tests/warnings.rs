@@ -10,10 +10,10 @@
 
 use std::path::Path;
 
-use compare::manoeuvre::Manoeuvre;
-use compare::multibody_plant::MultibodyPlant;
 use compare::plant::Plant;
+use compare::plant::multibody_plant::MultibodyPlant;
 use compare::run;
+use compare::scenario::manoeuvre::Manoeuvre;
 use multibody::bodies::MIN_PRINCIPAL_INERTIA;
 use vehicle::Vehicle;
 

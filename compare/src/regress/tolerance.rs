@@ -3,7 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::SEP;
+/// Separator of the parts of a metric name.
+pub const SEP: char = '/';
 
 /// A tolerance: absolute (in the metric's unit) and relative [-].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

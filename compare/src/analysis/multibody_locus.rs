@@ -1,0 +1,94 @@
+//! Root locus of the multibody machines (equivalent, torus-equivalent,
+//! full): weave, wobble and capsize of straight running from the machine's
+//! own step map (`multibody::modes`), beside the symbolic model's.
+
+use serde::{Deserialize, Serialize};
+use symbolic::linearize::Mode;
+use vehicle::Vehicle;
+
+use crate::analysis::root_locus::RootLocusPoint;
+use crate::parallel::parallel_map;
+
+/// Speeds of the multibody root locus [m/s]: fewer than the symbolic's,
+/// each one a settling run and a step-map Jacobian.
+pub const MULTIBODY_LOCUS_SPEEDS_MPS: [f64; 10] =
+    [4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 25.0, 30.0, 40.0];
+
+/// Names of the multibody models of the locus, as in `summary.json`.
+pub const MULTIBODY_LOCUS_MODELS: [&str; 3] = [
+    "multibody_equivalent",
+    "multibody_torus_equivalent",
+    "multibody",
+];
+
+/// The configuration of a multibody locus model (None: unknown name).
+pub fn locus_config(model: &str) -> Option<multibody::Config> {
+    match model {
+        "multibody_equivalent" => Some(multibody::Config::equivalent()),
+        "multibody_torus_equivalent" => Some(multibody::Config::equivalent_torus()),
+        "multibody" => Some(multibody::Config::default()),
+        _ => None,
+    }
+}
+
+/// One model's root locus.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelLocus {
+    /// The model's name.
+    pub model: String,
+    /// Weave, wobble and capsize eigenvalues at each speed.
+    pub points: Vec<RootLocusPoint>,
+    /// Speeds where the linearization failed, with why [m/s].
+    pub failures: Vec<(f64, String)>,
+}
+
+/// The symbolic model's name for a multibody weave, wobble or capsize.
+fn locus_mode(m: multibody::modes::Mode) -> Option<Mode> {
+    match m {
+        multibody::modes::Mode::Weave => Some(Mode::Weave),
+        multibody::modes::Mode::Wobble => Some(Mode::Wobble),
+        multibody::modes::Mode::Capsize => Some(Mode::Capsize),
+        _ => None,
+    }
+}
+
+/// The root locus of every model of [`MULTIBODY_LOCUS_MODELS`] at `speeds`
+/// (in parallel over model × speed).
+pub fn multibody_root_locus(vehicle: &Vehicle, speeds: &[f64]) -> Vec<ModelLocus> {
+    if speeds.is_empty() {
+        return Vec::new();
+    }
+    let jobs: Vec<(usize, f64)> = (0..MULTIBODY_LOCUS_MODELS.len())
+        .flat_map(|i| speeds.iter().map(move |&v| (i, v)))
+        .collect();
+    let results = parallel_map(&jobs, |_, &(i, v)| {
+        let config = locus_config(MULTIBODY_LOCUS_MODELS[i]).expect("known model");
+        multibody::modes::straight(vehicle, &config, v).map_err(|e| e.to_string())
+    });
+    MULTIBODY_LOCUS_MODELS
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let mut points = Vec::new();
+            let mut failures = Vec::new();
+            for ((_, v), r) in jobs.iter().zip(&results).filter(|((k, _), _)| *k == i) {
+                match r {
+                    Ok(l) => points.extend(l.eigen.iter().filter_map(|e| {
+                        locus_mode(e.mode).map(|mode| RootLocusPoint {
+                            speed_mps: *v,
+                            mode,
+                            re: e.re,
+                            im: e.im,
+                        })
+                    })),
+                    Err(e) => failures.push((*v, e.clone())),
+                }
+            }
+            ModelLocus {
+                model: name.to_string(),
+                points,
+                failures,
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,67 @@
+//! The plants: the interface both models present to a run ([`Plant`]),
+//! the signals they report, and the adapters of the symbolic model
+//! ([`symbolic_plant`]) and the multibody machine ([`multibody_plant`]),
+//! and the inputs of one control tick ([`controls`]).
+//! May use `scenario` (the running start), `symbolic`, `multibody`.
+
+pub mod controls;
+pub mod multibody_plant;
+pub mod symbolic_plant;
+
+pub use crate::observation::{Observation, WheelSignals};
+use serde::{Deserialize, Serialize};
+use symbolic::{Inputs, State};
+
+/// Why a plant could not advance: its status word, when, and why.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, thiserror::Error)]
+#[error("{status} at t = {} s: {message}", vehicle::fmt_value(*.t_s))]
+pub struct RunFailure {
+    /// Short status word, e.g. `capsized`, `diverged`, `tire_lost`.
+    pub status: String,
+    /// Time of the failure [s].
+    pub t_s: f64,
+    /// Human-readable explanation.
+    pub message: String,
+}
+
+/// A model that a run can drive: observe the present, advance with inputs
+/// held constant. Both the symbolic and the multibody model implement it.
+pub trait Plant {
+    /// Signals of the current instant, under the inputs of the last
+    /// [`advance`](Plant::advance) (zero inputs before the first).
+    fn observe(&self) -> Observation;
+
+    /// Integrate over `dt` [s] with `inputs` held. On failure the plant
+    /// stays at the start of the interval.
+    fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure>;
+
+    /// The symbolic model's state, for plants that have one (balances are
+    /// evaluated on it); `None` otherwise.
+    fn symbolic_state(&self) -> Option<State> {
+        None
+    }
+
+    /// Names of the plant's own signals beyond the common observation
+    /// (with units in the name, e.g. `fork_travel_m`).
+    fn extra_columns(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
+
+    /// Values of [`extra_columns`](Plant::extra_columns) now, in that order.
+    fn extra_signals(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// Adjustments the plant made to the user's data when it was built, one
+    /// sentence each with the amounts (never silent); empty by default.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
+
+    /// Total drive torque that holds straight running at `speed_mps` [m/s]
+    /// with the drive split `front_split` [-], if the plant knows it [N m].
+    fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {
+        let _ = (speed_mps, front_split);
+        None
+    }
+}

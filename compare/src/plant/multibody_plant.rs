@@ -1,0 +1,204 @@
+//! The multibody model as a [`Plant`]: its observation mapped onto the
+//! common signal struct, its failures onto run statuses.
+
+use crate::observation::{Observation, WheelSignals};
+use symbolic::trim::{self, TrimTarget};
+use symbolic::{Inputs, Model, Options};
+use vehicle::Vehicle;
+
+use crate::plant::{Plant, RunFailure};
+use crate::scenario::manoeuvre::{Initial, Manoeuvre, road_of};
+
+/// The multibody's own signals in `timeseries.csv`, after the common columns:
+/// pitch, heave, suspension travel, dynamic radial loads, tire deflections,
+/// contact positions (paper axes, inertial) and the road friction under each tire.
+pub const EXTRA_COLUMNS: [&str; 17] = [
+    "pitch_rad",
+    "pitch_rate_radps",
+    "height_m",
+    "fork_travel_m",
+    "swingarm_travel_m",
+    "rear_fz_radial_n",
+    "front_fz_radial_n",
+    "rear_deflection_m",
+    "front_deflection_m",
+    "rear_contact_x_m",
+    "rear_contact_y_m",
+    "rear_contact_z_m",
+    "front_contact_x_m",
+    "front_contact_y_m",
+    "front_contact_z_m",
+    "rear_mu",
+    "front_mu",
+];
+
+/// Why a multibody plant could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum MultibodyPlantError {
+    /// The machine could not be built from the vehicle file.
+    #[error("cannot build the multibody machine: {0}")]
+    Build(#[from] multibody::BuildError),
+    /// The manoeuvre starts in a way the multibody set-up cannot reproduce.
+    #[error(
+        "manoeuvre field `initial.{field}` = {value_}: the multibody model starts straight and upright only",
+        value_ = vehicle::fmt_value(*.value)
+    )]
+    Initial {
+        /// The field of `[initial]`.
+        field: &'static str,
+        /// Its value [rad or rad/s].
+        value: f64,
+    },
+}
+
+/// A multibody machine driven by a run, with the drive torque a cruising
+/// rider holds at the start.
+pub struct MultibodyPlant {
+    machine: multibody::Machine,
+    cruise_nm: Option<f64>,
+}
+
+impl MultibodyPlant {
+    /// Build the machine for `vehicle` under `config` at the manoeuvre's
+    /// running start. The cruising torque is the symbolic model's straight-
+    /// running trim of the same vehicle: the rider's knowledge, the same for
+    /// both models, so identical manoeuvres start from identical inputs.
+    pub fn new(
+        vehicle: &Vehicle,
+        config: &multibody::Config,
+        initial: &Initial,
+    ) -> Result<Self, MultibodyPlantError> {
+        for (field, value) in [
+            ("roll_rad", initial.roll_rad),
+            ("steer_rad", initial.steer_rad),
+            ("yaw_rate_radps", initial.yaw_rate_radps),
+        ] {
+            if value != 0.0 {
+                return Err(MultibodyPlantError::Initial { field, value });
+            }
+        }
+        let mut machine = multibody::Machine::new(vehicle, config)?;
+        machine.set_straight_running(initial.speed_mps);
+        let model = Model::new(vehicle, Options::default());
+        let target = TrimTarget {
+            speed: initial.speed_mps,
+            yaw_rate: 0.0,
+            front_split: vehicle.drive.front_split,
+        };
+        let cruise_nm = trim::solve(&model, &target)
+            .ok()
+            .map(|t| t.inputs.tau_rear + t.inputs.tau_front);
+        Ok(Self { machine, cruise_nm })
+    }
+
+    /// [`MultibodyPlant::new`] on the road of the manoeuvre's `[road]`
+    /// section (flat without one), whatever road `config` names.
+    pub fn for_manoeuvre(
+        vehicle: &Vehicle,
+        config: &multibody::Config,
+        manoeuvre: &Manoeuvre,
+    ) -> Result<Self, MultibodyPlantError> {
+        let config = multibody::Config {
+            road: road_of(manoeuvre),
+            ..config.clone()
+        };
+        Self::new(vehicle, &config, &manoeuvre.initial)
+    }
+
+    /// The machine, for its extra signals.
+    pub fn machine(&self) -> &multibody::Machine {
+        &self.machine
+    }
+}
+
+fn wheel(w: &multibody::WheelSignals) -> WheelSignals {
+    WheelSignals {
+        lambda: w.lambda,
+        alpha: w.alpha,
+        camber: w.camber,
+        sigma: w.sigma,
+        fx: w.fx,
+        fy: w.fy,
+        fz: w.fz,
+        mx: w.mx,
+        mz: w.mz,
+        spin_rate: w.spin_rate,
+    }
+}
+
+/// The common signals of a multibody observation.
+pub fn common_observation(o: &multibody::Observation) -> Observation {
+    Observation {
+        t: o.t,
+        x: o.x,
+        y: o.y,
+        yaw: o.yaw,
+        roll: o.roll,
+        steer: o.steer,
+        speed: o.speed,
+        u: o.u,
+        v: o.v,
+        yaw_rate: o.yaw_rate,
+        roll_rate: o.roll_rate,
+        steer_rate: o.steer_rate,
+        rear: wheel(&o.rear),
+        front: wheel(&o.front),
+        drive_power: o.drive_power,
+    }
+}
+
+impl Plant for MultibodyPlant {
+    fn observe(&self) -> Observation {
+        common_observation(&self.machine.observe())
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.machine.split().warnings()
+    }
+
+    fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {
+        let u = multibody::Inputs {
+            tau_rear: inputs.tau_rear,
+            tau_front: inputs.tau_front,
+            tau_steer: inputs.tau_steer,
+        };
+        self.machine.advance(&u, dt).map_err(|f| RunFailure {
+            status: f.status().to_string(),
+            t_s: f.time(),
+            message: f.to_string(),
+        })
+    }
+
+    fn extra_columns(&self) -> Vec<&'static str> {
+        EXTRA_COLUMNS.to_vec()
+    }
+
+    fn extra_signals(&self) -> Vec<f64> {
+        let o = self.machine.observe();
+        let (r, f) = (&o.rear, &o.front);
+        vec![
+            o.pitch,
+            o.pitch_rate,
+            o.height,
+            o.fork_travel,
+            o.swingarm_travel,
+            r.fz_radial,
+            f.fz_radial,
+            r.deflection,
+            f.deflection,
+            r.contact[0],
+            r.contact[1],
+            r.contact[2],
+            f.contact[0],
+            f.contact[1],
+            f.contact[2],
+            r.mu,
+            f.mu,
+        ]
+    }
+
+    fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {
+        let _ = (speed_mps, front_split);
+        self.cruise_nm
+    }
+}

@@ -1,0 +1,384 @@
+//! Runs as an MCAP file that Foxglove opens and plots as is: JSON messages
+//! on JSON-schema channels, per model `/<model>/states`, `/<model>/inputs`,
+//! `/<model>/tire_forces`, and `/comparison/errors` when runs are compared.
+//! Every message's log (and publish) time is its sample time in
+//! nanoseconds. Uncompressed chunks; the same runs give the same bytes.
+
+use std::collections::BTreeMap;
+use std::io::Cursor;
+use std::path::{Path, PathBuf};
+
+use crate::observation::WheelSignals;
+use serde_json::{Map, Value, json};
+
+use crate::analysis::comparison::ErrorPoint;
+use crate::report::output::{self, OutputError};
+use crate::run::Sample;
+
+/// Schema encoding of every channel.
+pub const SCHEMA_ENCODING: &str = "jsonschema";
+/// Message encoding of every channel.
+pub const MESSAGE_ENCODING: &str = "json";
+/// Topic of the comparison errors.
+pub const ERRORS_TOPIC: &str = "/comparison/errors";
+/// Suffix of the states topic, after `/<model>`.
+pub const STATES_SUFFIX: &str = "states";
+/// Suffix of the inputs topic.
+pub const INPUTS_SUFFIX: &str = "inputs";
+/// Suffix of the tire forces topic.
+pub const TIRE_FORCES_SUFFIX: &str = "tire_forces";
+/// Nanoseconds per second [ns/s].
+const NS_PER_S: f64 = 1.0e9;
+
+/// Why an MCAP file could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum McapLogError {
+    /// A model name cannot be a topic segment.
+    #[error("model name `{0}` cannot name an MCAP topic: use letters, digits, '_' and '-'")]
+    BadModelName(String),
+    /// A sample time cannot be a log time.
+    #[error("sample time {t_s} s of `{topic}` cannot be a log time (finite, not negative)")]
+    BadTime {
+        /// The topic.
+        topic: String,
+        /// The time [s].
+        t_s: f64,
+    },
+    /// The MCAP writer failed.
+    #[error("{path}: MCAP writer: {message}")]
+    Mcap {
+        /// The file being made.
+        path: PathBuf,
+        /// The writer's message.
+        message: String,
+    },
+    /// The file could not be written.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+}
+
+/// One model's run to log.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelLog<'a> {
+    /// Model name: the first topic segment.
+    pub model: &'a str,
+    /// Its samples.
+    pub samples: &'a [Sample],
+}
+
+/// One comparison's errors to log.
+#[derive(Debug, Clone, Copy)]
+pub struct ErrorLog<'a> {
+    /// Reference model.
+    pub reference: &'a str,
+    /// Candidate model.
+    pub candidate: &'a str,
+    /// Errors on the common time base.
+    pub points: &'a [ErrorPoint],
+}
+
+/// A message field: name, description with unit, reader.
+type Field<T> = (&'static str, &'static str, fn(&T) -> f64);
+
+/// Fields of `/<model>/states`.
+const STATE_FIELDS: &[Field<Sample>] = &[
+    ("t_s", "time [s]", |s| s.t_s),
+    ("x_m", "position of A, inertial x [m]", |s| s.observation.x),
+    ("y_m", "position of A, inertial y [m]", |s| s.observation.y),
+    ("yaw_rad", "yaw ψ [rad]", |s| s.observation.yaw),
+    ("roll_rad", "roll φ, > 0 leaning right [rad]", |s| {
+        s.observation.roll
+    }),
+    ("steer_rad", "steer δ, > 0 turning right [rad]", |s| {
+        s.observation.steer
+    }),
+    ("roll_deg", "roll φ [deg]", |s| {
+        s.observation.roll.to_degrees()
+    }),
+    ("steer_deg", "steer δ [deg]", |s| {
+        s.observation.steer.to_degrees()
+    }),
+    ("speed_mps", "horizontal speed of A [m/s]", |s| {
+        s.observation.speed
+    }),
+    ("u_mps", "forward velocity of A in Σ1 [m/s]", |s| {
+        s.observation.u
+    }),
+    ("v_mps", "lateral velocity of A in Σ1 [m/s]", |s| {
+        s.observation.v
+    }),
+    ("yaw_rate_radps", "yaw rate ψ̇ [rad/s]", |s| {
+        s.observation.yaw_rate
+    }),
+    ("roll_rate_radps", "roll rate φ̇ [rad/s]", |s| {
+        s.observation.roll_rate
+    }),
+    ("steer_rate_radps", "steer rate δ̇ [rad/s]", |s| {
+        s.observation.steer_rate
+    }),
+    ("drive_power_w", "power of the drive torques [W]", |s| {
+        s.observation.drive_power
+    }),
+];
+
+/// Fields of `/<model>/inputs`.
+const INPUT_FIELDS: &[Field<Sample>] = &[
+    ("t_s", "time [s]", |s| s.t_s),
+    (
+        "tau_steer_nm",
+        "steering torque τ, > 0 steering right [N m]",
+        |s| s.inputs.tau_steer,
+    ),
+    ("tau_rear_nm", "rear drive torque τwr [N m]", |s| {
+        s.inputs.tau_rear
+    }),
+    ("tau_front_nm", "front drive torque τwf [N m]", |s| {
+        s.inputs.tau_front
+    }),
+];
+
+/// Fields of each wheel in `/<model>/tire_forces`.
+const WHEEL_FIELDS: &[Field<WheelSignals>] = &[
+    ("fx_n", "longitudinal force X [N]", |w| w.fx),
+    ("fy_n", "lateral force Y [N]", |w| w.fy),
+    ("fz_n", "vertical load Z [N]", |w| w.fz),
+    ("mx_nm", "overturning moment Mx [N m]", |w| w.mx),
+    ("mz_nm", "aligning moment Mz [N m]", |w| w.mz),
+    ("lambda", "practical longitudinal slip λ [-]", |w| w.lambda),
+    ("alpha_rad", "slip angle α [rad]", |w| w.alpha),
+    ("camber_rad", "camber φ* [rad]", |w| w.camber),
+    ("sigma", "theoretical slip σ [-]", |w| w.sigma),
+    ("spin_rate_radps", "wheel spin rate θ̇ [rad/s]", |w| {
+        w.spin_rate
+    }),
+];
+
+/// Fields of `/comparison/errors` (besides the model names).
+const ERROR_FIELDS: &[Field<ErrorPoint>] = &[
+    ("t_s", "time [s]", |e| e.t_s),
+    (
+        "roll_rad",
+        "roll error, candidate − reference [rad]",
+        |e| e.roll_rad,
+    ),
+    ("roll_deg", "roll error [deg]", |e| e.roll_rad.to_degrees()),
+    ("steer_rad", "steer error [rad]", |e| e.steer_rad),
+    ("steer_deg", "steer error [deg]", |e| {
+        e.steer_rad.to_degrees()
+    }),
+    ("yaw_rate_radps", "yaw-rate error [rad/s]", |e| {
+        e.yaw_rate_radps
+    }),
+    (
+        "distance_m",
+        "distance between the paths at equal time [m]",
+        |e| e.distance_m,
+    ),
+    ("heading_rad", "heading difference, wrapped [rad]", |e| {
+        e.heading_rad
+    }),
+    ("fz_rear_n", "rear vertical load error [N]", |e| e.fz_rear_n),
+    ("fz_front_n", "front vertical load error [N]", |e| {
+        e.fz_front_n
+    }),
+];
+
+/// JSON-schema properties of numeric fields.
+fn number_properties<T>(fields: &[Field<T>]) -> Map<String, Value> {
+    fields
+        .iter()
+        .map(|(name, desc, _)| {
+            (
+                name.to_string(),
+                json!({ "type": ["number", "null"], "description": desc }),
+            )
+        })
+        .collect()
+}
+
+/// A JSON schema of an object with `properties`.
+fn object_schema(title: &str, properties: Map<String, Value>) -> Value {
+    json!({
+        "$schema": "http://json-schema.org/draft-07/schema#",
+        "title": title,
+        "type": "object",
+        "properties": properties,
+    })
+}
+
+/// The numeric fields of `x` as a JSON object (non-finite numbers are null).
+fn numbers<T>(fields: &[Field<T>], x: &T) -> Map<String, Value> {
+    fields
+        .iter()
+        .map(|(name, _, f)| (name.to_string(), Value::from(f(x))))
+        .collect()
+}
+
+/// Whether `name` can be a topic segment.
+fn valid_model_name(name: &str) -> bool {
+    !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-'))
+}
+
+/// Log time of a sample time [ns].
+fn log_time(topic: &str, t_s: f64) -> Result<u64, McapLogError> {
+    if !t_s.is_finite() || t_s < 0.0 || t_s * NS_PER_S > u64::MAX as f64 {
+        return Err(McapLogError::BadTime {
+            topic: topic.to_string(),
+            t_s,
+        });
+    }
+    Ok((t_s * NS_PER_S).round() as u64)
+}
+
+/// A channel being written: its id and next sequence number.
+struct Channel {
+    id: u16,
+    sequence: u32,
+}
+
+/// Writes channels and messages into an in-memory MCAP.
+struct Log {
+    writer: mcap::Writer<Cursor<Vec<u8>>>,
+    path: PathBuf,
+}
+
+impl Log {
+    fn err(&self, e: mcap::McapError) -> McapLogError {
+        McapLogError::Mcap {
+            path: self.path.clone(),
+            message: e.to_string(),
+        }
+    }
+
+    fn channel(
+        &mut self,
+        topic: &str,
+        schema_name: &str,
+        schema: &Value,
+    ) -> Result<Channel, McapLogError> {
+        let data = serde_json::to_vec(schema).unwrap_or_default();
+        let schema_id = self
+            .writer
+            .add_schema(schema_name, SCHEMA_ENCODING, &data)
+            .map_err(|e| self.err(e))?;
+        let id = self
+            .writer
+            .add_channel(schema_id, topic, MESSAGE_ENCODING, &BTreeMap::new())
+            .map_err(|e| self.err(e))?;
+        Ok(Channel { id, sequence: 0 })
+    }
+
+    fn message(
+        &mut self,
+        ch: &mut Channel,
+        topic: &str,
+        t_s: f64,
+        body: &Map<String, Value>,
+    ) -> Result<(), McapLogError> {
+        let time = log_time(topic, t_s)?;
+        let data = serde_json::to_vec(body).unwrap_or_default();
+        let header = mcap::records::MessageHeader {
+            channel_id: ch.id,
+            sequence: ch.sequence,
+            log_time: time,
+            publish_time: time,
+        };
+        ch.sequence = ch.sequence.wrapping_add(1);
+        self.writer
+            .write_to_known_channel(&header, &data)
+            .map_err(|e| self.err(e))
+    }
+}
+
+/// The MCAP bytes of `models` and `errors`; `path` names the file in errors.
+pub fn mcap_bytes(
+    models: &[ModelLog],
+    errors: &[ErrorLog],
+    path: &Path,
+) -> Result<Vec<u8>, McapLogError> {
+    for m in models {
+        if !valid_model_name(m.model) {
+            return Err(McapLogError::BadModelName(m.model.to_string()));
+        }
+    }
+    let writer = mcap::WriteOptions::new()
+        .compression(None)
+        .profile("")
+        .create(Cursor::new(Vec::new()))
+        .map_err(|e| McapLogError::Mcap {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+    let mut log = Log {
+        writer,
+        path: path.to_path_buf(),
+    };
+    let state_schema = object_schema("awd.States", number_properties(STATE_FIELDS));
+    let input_schema = object_schema("awd.Inputs", number_properties(INPUT_FIELDS));
+    let wheel = object_schema("awd.Wheel", number_properties(WHEEL_FIELDS));
+    let mut tire_props = Map::new();
+    tire_props.insert(
+        "t_s".to_string(),
+        json!({ "type": "number", "description": "time [s]" }),
+    );
+    tire_props.insert("rear".to_string(), wheel.clone());
+    tire_props.insert("front".to_string(), wheel);
+    let tire_schema = object_schema("awd.TireForces", tire_props);
+    for m in models {
+        let topics =
+            [STATES_SUFFIX, INPUTS_SUFFIX, TIRE_FORCES_SUFFIX].map(|s| format!("/{}/{s}", m.model));
+        let mut states = log.channel(&topics[0], "awd.States", &state_schema)?;
+        let mut inputs = log.channel(&topics[1], "awd.Inputs", &input_schema)?;
+        let mut tires = log.channel(&topics[2], "awd.TireForces", &tire_schema)?;
+        for s in m.samples {
+            log.message(&mut states, &topics[0], s.t_s, &numbers(STATE_FIELDS, s))?;
+            log.message(&mut inputs, &topics[1], s.t_s, &numbers(INPUT_FIELDS, s))?;
+            let mut body = Map::new();
+            body.insert("t_s".to_string(), Value::from(s.t_s));
+            body.insert(
+                "rear".to_string(),
+                Value::Object(numbers(WHEEL_FIELDS, &s.observation.rear)),
+            );
+            body.insert(
+                "front".to_string(),
+                Value::Object(numbers(WHEEL_FIELDS, &s.observation.front)),
+            );
+            log.message(&mut tires, &topics[2], s.t_s, &body)?;
+        }
+    }
+    if !errors.is_empty() {
+        let mut props = number_properties(ERROR_FIELDS);
+        for name in ["reference", "candidate"] {
+            props.insert(
+                name.to_string(),
+                json!({ "type": "string", "description": format!("{name} model") }),
+            );
+        }
+        let schema = object_schema("awd.ComparisonErrors", props);
+        let mut ch = log.channel(ERRORS_TOPIC, "awd.ComparisonErrors", &schema)?;
+        for e in errors {
+            for p in e.points {
+                let mut body = numbers(ERROR_FIELDS, p);
+                body.insert("reference".to_string(), Value::from(e.reference));
+                body.insert("candidate".to_string(), Value::from(e.candidate));
+                log.message(&mut ch, ERRORS_TOPIC, p.t_s, &body)?;
+            }
+        }
+    }
+    log.writer.finish().map_err(|e| log.err(e))?;
+    Ok(log.writer.into_inner().into_inner())
+}
+
+/// Write `models` and `errors` to the MCAP file `path`, atomically.
+pub fn write_mcap(
+    path: &Path,
+    models: &[ModelLog],
+    errors: &[ErrorLog],
+) -> Result<(), McapLogError> {
+    let bytes = mcap_bytes(models, errors, path)?;
+    output::write_atomic(path, &bytes)?;
+    Ok(())
+}

@@ -1,0 +1,333 @@
+//! Run outputs: the time-series CSV and JSON summaries, all written
+//! atomically (temporary file in the same directory, then rename), with a
+//! writability check before any work starts.
+//!
+//! Numbers are printed with Rust's shortest round-trip formatting, so the
+//! same run gives byte-identical files.
+
+use std::fmt::Write as _;
+use std::fs::{self, File};
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use crate::observation::WheelSignals;
+use serde::Serialize;
+use symbolic::balance::Balance;
+
+use crate::run::Sample;
+
+/// File name of the time series inside a run directory.
+pub const TIMESERIES_FILE: &str = "timeseries.csv";
+/// File name of the run summary inside a run directory.
+pub const SUMMARY_FILE: &str = "summary.json";
+/// Name prefix of the probe file used to check that a directory is writable.
+const PROBE_PREFIX: &str = ".awd-write-probe";
+
+/// Why an output could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// A file-system operation failed.
+    #[error("{path}: cannot {action}: {source}")]
+    Io {
+        /// The file or directory concerned.
+        path: PathBuf,
+        /// What was being done, e.g. "create the output directory".
+        action: &'static str,
+        /// The operating-system error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A value could not be turned into JSON.
+    #[error("{path}: cannot serialize to JSON: {source}")]
+    Json {
+        /// The file it was meant for.
+        path: PathBuf,
+        /// The serializer's error.
+        #[source]
+        source: serde_json::Error,
+    },
+    /// The path has no file name to write to.
+    #[error("{path}: not a file path")]
+    NotAFile {
+        /// The path given.
+        path: PathBuf,
+    },
+    /// The output path exists and is not a directory.
+    #[error("{path}: the output path exists and is not a directory")]
+    NotADirectory {
+        /// The path given.
+        path: PathBuf,
+    },
+    /// Another run holds the output directory's lock.
+    #[error(
+        "{path}: another awd run is writing into this output directory (lock {lock} held); wait for it to finish or choose another --out"
+    )]
+    Busy {
+        /// The output directory.
+        path: PathBuf,
+        /// Its lock file.
+        lock: PathBuf,
+    },
+    /// The output directory holds files but no awd manifest: never replaced.
+    #[error(
+        "{path}: the output directory holds files not written by awd (no manifest.json); choose an empty or new directory"
+    )]
+    Foreign {
+        /// The output directory.
+        path: PathBuf,
+    },
+}
+
+/// A CSV column: its header and how to read it from a sample.
+type Column = (&'static str, fn(&Sample) -> f64);
+
+/// Per-wheel columns, as (suffix, reader); prefixed `rear_` / `front_`.
+type WheelColumn = (&'static str, fn(&WheelSignals) -> f64);
+
+/// The leading columns, in order.
+const HEAD_COLUMNS: &[Column] = &[
+    ("t_s", |s| s.t_s),
+    ("x_m", |s| s.observation.x),
+    ("y_m", |s| s.observation.y),
+    ("yaw_rad", |s| s.observation.yaw),
+    ("roll_rad", |s| s.observation.roll),
+    ("steer_rad", |s| s.observation.steer),
+    ("speed_mps", |s| s.observation.speed),
+    ("yaw_rate_radps", |s| s.observation.yaw_rate),
+    ("roll_rate_radps", |s| s.observation.roll_rate),
+    ("steer_rate_radps", |s| s.observation.steer_rate),
+    ("tau_steer_nm", |s| s.inputs.tau_steer),
+    ("tau_rear_nm", |s| s.inputs.tau_rear),
+    ("tau_front_nm", |s| s.inputs.tau_front),
+];
+
+/// The main per-wheel columns, after the head.
+const WHEEL_COLUMNS: &[WheelColumn] = &[
+    ("fx_n", |w| w.fx),
+    ("fy_n", |w| w.fy),
+    ("fz_n", |w| w.fz),
+    ("lambda", |w| w.lambda),
+    ("alpha_rad", |w| w.alpha),
+];
+
+/// Columns after the per-wheel block.
+const TAIL_COLUMNS: &[Column] = &[
+    ("drive_power_w", |s| s.observation.drive_power),
+    ("u_mps", |s| s.observation.u),
+    ("v_mps", |s| s.observation.v),
+];
+
+/// Further per-wheel columns, after the tail.
+const WHEEL_EXTRA_COLUMNS: &[WheelColumn] = &[
+    ("camber_rad", |w| w.camber),
+    ("sigma", |w| w.sigma),
+    ("mx_nm", |w| w.mx),
+    ("mz_nm", |w| w.mz),
+    ("spin_rate_radps", |w| w.spin_rate),
+];
+
+/// Balance columns, appended when balances are given.
+pub const BALANCE_COLUMNS: [&str; 3] = ["balance_force_n", "balance_moment_nm", "balance_power_w"];
+
+/// The header of the time series, in column order.
+pub fn timeseries_header(with_balances: bool) -> Vec<String> {
+    let wheel = |cols: &[WheelColumn]| {
+        ["rear", "front"]
+            .into_iter()
+            .flat_map(|w| cols.iter().map(move |(n, _)| format!("{w}_{n}")))
+            .collect::<Vec<_>>()
+    };
+    let mut h: Vec<String> = HEAD_COLUMNS.iter().map(|(n, _)| n.to_string()).collect();
+    h.extend(wheel(WHEEL_COLUMNS));
+    h.extend(TAIL_COLUMNS.iter().map(|(n, _)| n.to_string()));
+    h.extend(wheel(WHEEL_EXTRA_COLUMNS));
+    if with_balances {
+        h.extend(BALANCE_COLUMNS.iter().map(|n| n.to_string()));
+    }
+    h
+}
+
+/// A number in shortest round-trip form (`1e-7`, `15.0`, `NaN`).
+fn push_num(out: &mut String, x: f64) {
+    // Writing to a String cannot fail.
+    let _ = write!(out, "{x:?}");
+}
+
+/// The time series as CSV text with a header row. With `balances` (one per
+/// sample), the balance columns are appended; a `None` balance is an empty cell.
+pub fn timeseries_csv(samples: &[Sample], balances: Option<&[Option<Balance>]>) -> String {
+    let mut out = timeseries_header(balances.is_some()).join(",");
+    out.push('\n');
+    for (i, s) in samples.iter().enumerate() {
+        let mut first = true;
+        let mut cell = |out: &mut String, x: f64| {
+            if !first {
+                out.push(',');
+            }
+            first = false;
+            push_num(out, x);
+        };
+        for (_, f) in HEAD_COLUMNS {
+            cell(&mut out, f(s));
+        }
+        for w in [&s.observation.rear, &s.observation.front] {
+            for (_, f) in WHEEL_COLUMNS {
+                cell(&mut out, f(w));
+            }
+        }
+        for (_, f) in TAIL_COLUMNS {
+            cell(&mut out, f(s));
+        }
+        for w in [&s.observation.rear, &s.observation.front] {
+            for (_, f) in WHEEL_EXTRA_COLUMNS {
+                cell(&mut out, f(w));
+            }
+        }
+        if let Some(b) = balances {
+            match b.get(i).copied().flatten() {
+                Some(b) => {
+                    for x in [b.force_n, b.moment_nm, b.power_w] {
+                        cell(&mut out, x);
+                    }
+                }
+                None => out.push_str(",,,"),
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Create `dir` if missing and check that files can be written in it, by
+/// creating and removing a probe file. Call before any simulation work.
+pub fn prepare_dir(dir: &Path) -> Result<(), OutputError> {
+    let io = |action, source| OutputError::Io {
+        path: dir.to_path_buf(),
+        action,
+        source,
+    };
+    fs::create_dir_all(dir).map_err(|e| io("create the output directory", e))?;
+    let probe = dir.join(format!(
+        "{PROBE_PREFIX}-{}-{}",
+        std::process::id(),
+        unique()
+    ));
+    let mut f = File::create_new(&probe).map_err(|e| io("write in the output directory", e))?;
+    let written = f.write_all(b"probe").and_then(|()| f.sync_all());
+    drop(f);
+    let removed = fs::remove_file(&probe);
+    written.map_err(|e| io("write in the output directory", e))?;
+    removed.map_err(|e| io("remove a probe file in the output directory", e))
+}
+
+/// A number unique within this process, for temporary file names.
+fn unique() -> u64 {
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    NEXT.fetch_add(1, Ordering::Relaxed)
+}
+
+/// Write `bytes` to `path` atomically: a temporary file in the same
+/// directory, flushed, then renamed over `path`. On failure the temporary
+/// file is removed and `path` is untouched.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    let name = path.file_name().ok_or_else(|| OutputError::NotAFile {
+        path: path.to_path_buf(),
+    })?;
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    let tmp = dir.join(format!(
+        ".{}.tmp-{}-{}",
+        name.to_string_lossy(),
+        std::process::id(),
+        unique()
+    ));
+    let io = |action, source| OutputError::Io {
+        path: path.to_path_buf(),
+        action,
+        source,
+    };
+    let written = File::create_new(&tmp)
+        .map_err(|e| io("create a temporary file", e))
+        .and_then(|mut f| {
+            f.write_all(bytes)
+                .and_then(|()| f.sync_all())
+                .map_err(|e| io("write", e))
+        })
+        .and_then(|()| fs::rename(&tmp, path).map_err(|e| io("rename the temporary file onto", e)));
+    if written.is_err() {
+        // Best effort: the temporary file may not exist.
+        let _ = fs::remove_file(&tmp);
+    }
+    written
+}
+
+/// Write `value` as pretty JSON (with a final newline) to `path`, atomically.
+pub fn write_json<T: Serialize + ?Sized>(path: &Path, value: &T) -> Result<(), OutputError> {
+    let mut text = serde_json::to_string_pretty(value).map_err(|source| OutputError::Json {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    text.push('\n');
+    write_atomic(path, text.as_bytes())
+}
+
+/// Write `DIR/timeseries.csv` atomically; returns its path.
+pub fn write_timeseries(
+    dir: &Path,
+    samples: &[Sample],
+    balances: Option<&[Option<Balance>]>,
+) -> Result<PathBuf, OutputError> {
+    let path = dir.join(TIMESERIES_FILE);
+    write_atomic(&path, timeseries_csv(samples, balances).as_bytes())?;
+    Ok(path)
+}
+
+/// [`timeseries_csv`] with a plant's own signals appended as columns
+/// (`columns` names, `rows` one per sample; missing cells stay empty).
+pub fn timeseries_csv_with_extras(
+    samples: &[Sample],
+    balances: Option<&[Option<Balance>]>,
+    columns: &[String],
+    rows: &[Vec<f64>],
+) -> String {
+    let base = timeseries_csv(samples, balances);
+    if columns.is_empty() {
+        return base;
+    }
+    let mut out = String::with_capacity(base.len() * 2);
+    for (i, line) in base.lines().enumerate() {
+        out.push_str(line);
+        if i == 0 {
+            for c in columns {
+                out.push(',');
+                out.push_str(c);
+            }
+        } else {
+            let row = rows.get(i - 1);
+            for k in 0..columns.len() {
+                out.push(',');
+                if let Some(x) = row.and_then(|r| r.get(k)) {
+                    push_num(&mut out, *x);
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Write a run's `timeseries.csv` into `dir` atomically, with its plant's own
+/// signals appended; returns the path.
+pub fn write_run_timeseries(
+    dir: &Path,
+    run: &crate::run::RunResult,
+    balances: Option<&[Option<Balance>]>,
+) -> Result<PathBuf, OutputError> {
+    let path = dir.join(TIMESERIES_FILE);
+    let text = timeseries_csv_with_extras(&run.samples, balances, &run.extra_columns, &run.extras);
+    write_atomic(&path, text.as_bytes())?;
+    Ok(path)
+}

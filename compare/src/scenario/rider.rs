@@ -1,0 +1,286 @@
+//! The paper's rider: PI controllers on speed (→ drive torque) and yaw rate
+//! (→ steering torque), after Griffin & Popov, plus an optional roll PID,
+//! all discrete-time at the control rate with forward-Euler integrals; and
+//! the rider's part of a manoeuvre file ([`RiderSpec`], `[rider.*]`).
+
+use serde::{Deserialize, Serialize};
+
+use crate::observation::Observation;
+use crate::scenario::profile::Profile;
+
+/// Paper's P1: speed-loop proportional gain [N m per m/s].
+pub const PAPER_SPEED_KP: f64 = 2.0;
+/// Paper's I1: speed-loop integral gain [N m per m].
+pub const PAPER_SPEED_KI: f64 = 210.0;
+/// Paper's P2: yaw-rate-loop proportional gain [N m per rad/s].
+pub const PAPER_YAW_RATE_KP: f64 = 50.0;
+/// Paper's I2: yaw-rate-loop integral gain [N m per rad].
+pub const PAPER_YAW_RATE_KI: f64 = 150.0;
+
+/// Default sign of the yaw-rate loop: counter-steering. A positive steering
+/// torque first steers right, but the machine then leans left and turns
+/// left, so to raise the yaw rate the loop pushes the bar the other way [-].
+pub const DEFAULT_YAW_RATE_SIGN: f64 = -1.0;
+
+/// The rider's closed loops; each absent loop is off.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RiderSpec {
+    /// Speed → total drive torque (paper's P1, I1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<SpeedLoop>,
+    /// Yaw rate → steering torque (paper's P2, I2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_rate: Option<YawRateLoop>,
+    /// Roll → steering torque (PID; not in the paper).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub roll: Option<RollLoop>,
+}
+
+/// PI loop from the horizontal speed error to the total drive torque.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedLoop {
+    /// Speed target [m/s].
+    pub target: Profile,
+    /// Proportional gain [N m per m/s]; default the paper's P1.
+    #[serde(default = "default_speed_kp")]
+    pub kp: f64,
+    /// Integral gain [N m per m]; default the paper's I1.
+    #[serde(default = "default_speed_ki")]
+    pub ki: f64,
+    /// Start cruising: preload the integral with the drive torque that holds
+    /// the initial speed in straight running, as a rider already riding at
+    /// that speed would (default true). Without it, the paper's gains give a
+    /// speed loop damped at ζ ≈ 0.02 on the default machine, and a run rings
+    /// for a minute while the integral winds up from zero.
+    #[serde(default = "default_true")]
+    pub start_cruising: bool,
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// PI loop from the yaw-rate error to the steering torque.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct YawRateLoop {
+    /// Yaw-rate target, positive turning right [rad/s].
+    pub target: Profile,
+    /// Proportional gain [N m per rad/s]; default the paper's P2.
+    #[serde(default = "default_yaw_rate_kp")]
+    pub kp: f64,
+    /// Integral gain [N m per rad]; default the paper's I2.
+    #[serde(default = "default_yaw_rate_ki")]
+    pub ki: f64,
+    /// +1 or −1, multiplying the PI output [-]; default −1 (counter-steering,
+    /// see [`DEFAULT_YAW_RATE_SIGN`]).
+    #[serde(default = "default_yaw_rate_sign")]
+    pub sign: f64,
+}
+
+/// PID loop from the roll error to the steering torque.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RollLoop {
+    /// Roll target, positive leaning right [rad].
+    pub target: Profile,
+    /// Proportional gain [N m/rad].
+    pub kp: f64,
+    /// Integral gain [N m/(rad s)].
+    pub ki: f64,
+    /// Derivative gain [N m s/rad].
+    pub kd: f64,
+}
+
+fn default_yaw_rate_sign() -> f64 {
+    DEFAULT_YAW_RATE_SIGN
+}
+
+fn default_speed_kp() -> f64 {
+    PAPER_SPEED_KP
+}
+
+fn default_speed_ki() -> f64 {
+    PAPER_SPEED_KI
+}
+
+fn default_yaw_rate_kp() -> f64 {
+    PAPER_YAW_RATE_KP
+}
+
+fn default_yaw_rate_ki() -> f64 {
+    PAPER_YAW_RATE_KI
+}
+
+/// A discrete PI controller: u_k = kp e_k + ki I_k, I_{k+1} = I_k + e_k dt
+/// (forward Euler, so the output at a tick uses the errors before it).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Pi {
+    /// Proportional gain [output unit per error unit].
+    pub kp: f64,
+    /// Integral gain [output unit per (error unit × s)].
+    pub ki: f64,
+    /// Integral of the error so far [error unit × s].
+    pub integral: f64,
+}
+
+impl Pi {
+    /// A PI with the given gains and a zero integral.
+    pub fn new(kp: f64, ki: f64) -> Self {
+        Self {
+            kp,
+            ki,
+            integral: 0.0,
+        }
+    }
+
+    /// Output for error `error` at this tick, then integrate it over `dt` [s].
+    pub fn update(&mut self, error: f64, dt: f64) -> f64 {
+        let out = self.kp * error + self.ki * self.integral;
+        self.integral += error * dt;
+        out
+    }
+}
+
+/// A discrete PID controller: a [`Pi`] plus kd times the error rate, which
+/// the caller supplies (from measured rates, not by differencing noise).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Pid {
+    /// The proportional and integral part.
+    pub pi: Pi,
+    /// Derivative gain [output unit per (error unit / s)].
+    pub kd: f64,
+}
+
+impl Pid {
+    /// A PID with the given gains and a zero integral.
+    pub fn new(kp: f64, ki: f64, kd: f64) -> Self {
+        Self {
+            pi: Pi::new(kp, ki),
+            kd,
+        }
+    }
+
+    /// Output for `error` and its rate `error_rate` [error unit/s], then
+    /// integrate the error over `dt` [s].
+    pub fn update(&mut self, error: f64, error_rate: f64, dt: f64) -> f64 {
+        self.pi.update(error, dt) + self.kd * error_rate
+    }
+}
+
+/// What the rider applies at one tick.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RiderCommand {
+    /// Total drive torque, to be split between the wheels [N m].
+    pub drive_torque_nm: f64,
+    /// Steering torque, positive steering right [N m].
+    pub steer_torque_nm: f64,
+}
+
+/// The rider's loops with their state. A loop absent from the manoeuvre
+/// contributes nothing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rider {
+    /// Speed loop spec and its PI state.
+    pub speed: Option<(SpeedLoop, Pi)>,
+    /// Yaw-rate loop spec and its PI state.
+    pub yaw_rate: Option<(YawRateLoop, Pi)>,
+    /// Roll loop spec and its PID state.
+    pub roll: Option<(RollLoop, Pid)>,
+}
+
+impl Rider {
+    /// A rider at rest (zero integrals) following `spec`.
+    pub fn new(spec: &RiderSpec) -> Self {
+        Self {
+            speed: spec.speed.clone().map(|s| {
+                let pi = Pi::new(s.kp, s.ki);
+                (s, pi)
+            }),
+            yaw_rate: spec.yaw_rate.clone().map(|y| {
+                let pi = Pi::new(y.kp, y.ki);
+                (y, pi)
+            }),
+            roll: spec.roll.clone().map(|r| {
+                let pid = Pid::new(r.kp, r.ki, r.kd);
+                (r, pid)
+            }),
+        }
+    }
+
+    /// Preload the speed loop's integral so that it alone commands
+    /// `torque_nm` [N m] (when the loop asks to start cruising).
+    pub fn preload_drive(&mut self, torque_nm: f64) {
+        if let Some((spec, pi)) = &mut self.speed
+            && spec.start_cruising
+            && pi.ki != 0.0
+        {
+            pi.integral = torque_nm / pi.ki;
+        }
+    }
+
+    /// The command at time `t` [s] for the observed machine, advancing the
+    /// integrals over the control period `dt` [s].
+    ///
+    /// Speed is the horizontal speed of A; the yaw-rate output is multiplied
+    /// by the loop's sign; the roll error rate is the target's backward
+    /// difference over `dt` minus the measured roll rate.
+    pub fn command(&mut self, t: f64, obs: &Observation, dt: f64) -> RiderCommand {
+        let mut cmd = RiderCommand::default();
+        if let Some((spec, pi)) = &mut self.speed {
+            cmd.drive_torque_nm += pi.update(spec.target.value(t) - obs.speed, dt);
+        }
+        if let Some((spec, pi)) = &mut self.yaw_rate {
+            let e = spec.target.value(t) - obs.yaw_rate;
+            cmd.steer_torque_nm += spec.sign * pi.update(e, dt);
+        }
+        if let Some((spec, pid)) = &mut self.roll {
+            let target = spec.target.value(t);
+            let target_rate = (target - spec.target.value(t - dt)) / dt;
+            let e = target - obs.roll;
+            cmd.steer_torque_nm += pid.update(e, target_rate - obs.roll_rate, dt);
+        }
+        cmd
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn integral_is_exact_for_constant_error() {
+        // Powers of two: every partial sum is exact in binary floating point.
+        let (e, dt, n) = (0.25, 1.0 / 1024.0, 4096);
+        let mut pi = Pi::new(3.0, 5.0);
+        for k in 0..n {
+            let out = pi.update(e, dt);
+            assert_eq!(out, 3.0 * e + 5.0 * e * dt * k as f64);
+        }
+        assert_eq!(pi.integral, e * dt * n as f64);
+        assert_eq!(pi.integral, 1.0);
+    }
+
+    #[test]
+    fn pi_drives_first_order_plant_to_target_without_steady_error() {
+        // Plant x' = -a x + b u (forward Euler at the control period), target r.
+        let (a, b, r, dt) = (1.0, 0.5, 3.0, 1.0e-3);
+        let mut pi = Pi::new(PAPER_SPEED_KP, 10.0);
+        let mut x = 0.0;
+        for _ in 0..40_000 {
+            let u = pi.update(r - x, dt);
+            x += dt * (-a * x + b * u);
+        }
+        assert!((r - x).abs() < 1e-9, "steady error {}", r - x);
+        // The integral holds the whole steady input: u = a r / b.
+        assert!((pi.ki * pi.integral - a * r / b).abs() < 1e-6);
+    }
+
+    #[test]
+    fn pid_adds_derivative_term() {
+        let mut pid = Pid::new(1.0, 0.0, 2.0);
+        assert_eq!(pid.update(0.5, -0.25, 0.01), 0.0);
+    }
+}

@@ -1,0 +1,261 @@
+//! Running the suite: [`run_model`] (one match arm per model) and
+//! [`Suite::run`], every job on rayon's pool, results in job order, then
+//! the root loci, the family tables and the per-manoeuvre summaries.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use symbolic::Model;
+use symbolic::balance;
+use vehicle::Vehicle;
+
+use crate::analysis::family_modes::family_modes;
+use crate::analysis::multibody_locus::multibody_root_locus;
+use crate::analysis::root_locus::root_locus;
+use crate::analysis::steady_family::toroidal_options;
+use crate::parallel::parallel_map;
+use crate::plant::multibody_plant::MultibodyPlant;
+use crate::plant::symbolic_plant::symbolic_plant;
+use crate::plant::{Plant, RunFailure};
+use crate::run::{self, RunResult};
+use crate::scenario::manoeuvre::{Manoeuvre, refuse_for_symbolic};
+use crate::suite::config::{Entry, Job, SuiteConfig, symbolic_options_of};
+use crate::suite::error::SuiteError;
+use crate::suite::summary::{JobRun, RunTiming, SuiteRun, SuiteSummary, Timings, display_path};
+use crate::suite::table::{
+    MODELS, MULTIBODY, MULTIBODY_EQUIVALENT, REFERENCE_MODEL, SYMBOLIC_TOROIDAL,
+};
+
+/// A loaded, validated suite, ready to run.
+#[derive(Debug, Clone)]
+pub struct Suite {
+    /// What was asked.
+    pub config: SuiteConfig,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// The entries, with their files.
+    pub entries: Vec<(PathBuf, Entry)>,
+}
+
+/// Run `manoeuvre` on the model named `model` with the drive split of
+/// `vehicle` unless the manoeuvre sets one; `progress` gets the simulated
+/// time [s]. **Add a model here** (and its name to [`MODELS`]).
+pub fn run_model(
+    model: &str,
+    vehicle: &Vehicle,
+    config: &SuiteConfig,
+    manoeuvre: &Manoeuvre,
+    progress: &mut dyn FnMut(f64),
+) -> Result<RunResult, String> {
+    let split = vehicle.drive.front_split;
+    if let Some(options) =
+        symbolic_options_of(model, manoeuvre.symbolic_options(config.symbolic_options))
+    {
+        refuse_for_symbolic(manoeuvre)?;
+        let m = Model::new(vehicle, options);
+        let mut plant = symbolic_plant(&m, &manoeuvre.initial, config.sim);
+        return Ok(drive(&mut plant, manoeuvre, split, progress));
+    }
+    match model {
+        MULTIBODY | MULTIBODY_EQUIVALENT => {
+            let config = if model == MULTIBODY {
+                multibody::Config::default()
+            } else {
+                multibody::Config::equivalent()
+            };
+            let mut plant = MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)
+                .map_err(|e| e.to_string())?;
+            Ok(drive(&mut plant, manoeuvre, split, progress))
+        }
+        other => Err(format!("unknown model `{other}`")),
+    }
+}
+
+/// [`run::run_with_progress`] on any plant.
+fn drive<P: Plant + ?Sized>(
+    plant: &mut P,
+    m: &Manoeuvre,
+    split: f64,
+    progress: &mut dyn FnMut(f64),
+) -> RunResult {
+    run::run_with_progress(plant, m, split, progress)
+}
+
+/// The result of a run that could not start (e.g. the plant could not be built).
+fn not_started(m: &Manoeuvre, split: f64, message: String) -> RunResult {
+    RunResult {
+        extra_columns: Vec::new(),
+        extras: Vec::new(),
+        samples: Vec::new(),
+        status: "not_started".to_string(),
+        failure: Some(RunFailure {
+            status: "not_started".to_string(),
+            t_s: 0.0,
+            message,
+        }),
+        failure_time_s: Some(0.0),
+        sim_time_s: 0.0,
+        wall_time_s: 0.0,
+        real_time_factor: None,
+        front_split: m.front_split_or(split),
+        warnings: Vec::new(),
+    }
+}
+
+impl Suite {
+    /// Read the vehicle and every manoeuvre file and check the model names:
+    /// every error before any work.
+    pub fn load(config: SuiteConfig) -> Result<Self, SuiteError> {
+        let vehicle = Vehicle::from_file(&config.vehicle_file)?;
+        if config.manoeuvre_files.is_empty() {
+            return Err(SuiteError::Empty("manoeuvre file"));
+        }
+        if config.models.is_empty() {
+            return Err(SuiteError::Empty("model"));
+        }
+        for m in &config.models {
+            if !MODELS.contains(&m.as_str()) {
+                return Err(SuiteError::UnknownModel {
+                    name: m.clone(),
+                    known: MODELS.iter().map(|s| s.to_string()).collect(),
+                });
+            }
+        }
+        let mut entries: Vec<(PathBuf, Entry)> = Vec::new();
+        for f in &config.manoeuvre_files {
+            let e = Entry::from_file(f)?;
+            let name = &e.manoeuvre().name;
+            if entries.iter().any(|(_, x)| &x.manoeuvre().name == name) {
+                return Err(SuiteError::DuplicateName {
+                    file: f.clone(),
+                    name: name.clone(),
+                });
+            }
+            entries.push((f.clone(), e));
+        }
+        Ok(Self {
+            config,
+            vehicle,
+            entries,
+        })
+    }
+
+    /// Every run, in order: entries, then cases, then models.
+    pub fn jobs(&self) -> Vec<Job> {
+        let mut jobs = Vec::new();
+        for (i, (_, e)) in self.entries.iter().enumerate() {
+            for (case, m) in e.cases() {
+                for model in &self.config.models {
+                    jobs.push(Job {
+                        entry: i,
+                        manoeuvre_name: e.manoeuvre().name.clone(),
+                        case: case.clone(),
+                        model: model.clone(),
+                        manoeuvre: m.clone(),
+                    });
+                }
+            }
+        }
+        jobs
+    }
+
+    /// A symbolic model of the suite's vehicle (for balances and the root locus).
+    pub fn symbolic_model(&self) -> Model {
+        Model::new(&self.vehicle, self.config.symbolic_options)
+    }
+
+    /// Run every job in parallel and reduce the results; `progress(job, t_s)`
+    /// is called from the worker threads with the simulated time of job
+    /// `job` (an index into [`jobs`](Self::jobs)).
+    pub fn run(&self, progress: &(dyn Fn(usize, f64) + Sync)) -> SuiteRun {
+        let jobs = self.jobs();
+        let model = self.symbolic_model();
+        let started = Instant::now();
+        let toroidal = Model::new(
+            &self.vehicle,
+            toroidal_options(self.config.symbolic_options),
+        );
+        let runs: Vec<JobRun> = parallel_map(&jobs, |i, job| {
+            let model = if job.model == SYMBOLIC_TOROIDAL {
+                &toroidal
+            } else {
+                &model
+            };
+            let mut tick = |t: f64| progress(i, t);
+            let result = run_model(
+                &job.model,
+                &self.vehicle,
+                &self.config,
+                &job.manoeuvre,
+                &mut tick,
+            )
+            .unwrap_or_else(|msg| not_started(&job.manoeuvre, self.vehicle.drive.front_split, msg));
+            // The balances under the loads this job's symbolic run used.
+            let job_model = model.with_options(job.manoeuvre.symbolic_options(*model.options()));
+            let balances = result
+                .samples
+                .iter()
+                .map(|s| {
+                    s.state
+                        .map(|st| balance::detail(&job_model, &st, &s.inputs))
+                })
+                .collect();
+            JobRun {
+                job: job.clone(),
+                result,
+                balances,
+            }
+        });
+        let runs_wall_s = started.elapsed().as_secs_f64();
+        let started = Instant::now();
+        let (root_locus, root_locus_failures) =
+            root_locus(&model, &self.config.root_locus_speeds_mps);
+        let multibody_root_locus =
+            multibody_root_locus(&self.vehicle, &self.config.multibody_root_locus_speeds_mps);
+        let root_locus_wall_s = started.elapsed().as_secs_f64();
+        let steady_family = self.steady_family();
+        let thin = self.config.symbolic_options;
+        let family_modes = steady_family
+            .as_ref()
+            .map_or_else(Vec::new, |f| family_modes(&self.vehicle, thin, f.speed_mps));
+        let mut errors = Vec::new();
+        let manoeuvres = self
+            .entries
+            .iter()
+            .enumerate()
+            .map(|(i, (file, entry))| self.summarize(i, file, entry, &runs, &mut errors))
+            .collect();
+        let timings = Timings {
+            runs_wall_s,
+            root_locus_wall_s,
+            outputs_wall_s: 0.0,
+            runs: runs
+                .iter()
+                .map(|r| RunTiming {
+                    job: r.job.label(),
+                    wall_time_s: r.result.wall_time_s,
+                    real_time_factor: r.result.real_time_factor,
+                })
+                .collect(),
+        };
+        let summary = SuiteSummary {
+            vehicle_file: display_path(&self.config.vehicle_file),
+            models: self.config.models.clone(),
+            reference_model: REFERENCE_MODEL.to_string(),
+            symbolic_options: self.config.symbolic_options,
+            manoeuvres,
+            root_locus,
+            root_locus_failures,
+            steady_family,
+            family_modes,
+            multibody_root_locus,
+            figures: Vec::new(),
+        };
+        SuiteRun {
+            summary,
+            runs,
+            errors,
+            timings,
+        }
+    }
+}

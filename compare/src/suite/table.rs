@@ -1,0 +1,60 @@
+//! The suite as data: the models, which pairs are compared, the manoeuvre
+//! files of the paper suite in report order, and the names the report looks
+//! for. To add a model: its name here and its arm in [`super::run_model`];
+//! to add a manoeuvre: its file in [`SUITE_FILES`]. Uses nothing.
+
+/// Name of the paper's symbolic model.
+pub const SYMBOLIC: &str = "symbolic";
+/// Name of the multibody model (rapier3d-f64, full configuration: suspensions,
+/// toroidal tires, PAC-MC combined slip with relaxation).
+pub const MULTIBODY: &str = "multibody";
+/// Name of the multibody model in its equivalence configuration (suspension
+/// locked, stiff thin tires, no relaxation, the paper's law at static loads):
+/// the same physics as the symbolic model, by an independent engine.
+pub const MULTIBODY_EQUIVALENT: &str = "multibody_equivalent";
+/// The models [`run_model`] can run, in report order.
+pub const MODELS: &[&str] = &[SYMBOLIC, SYMBOLIC_TOROIDAL, MULTIBODY_EQUIVALENT, MULTIBODY];
+/// Name of the Lagrangian model with toroidal tires, the exact front contact
+/// and the quasi-static load transfer ([`toroidal_options`]): the simple
+/// model with the richer machine's tire width, the one compared with the
+/// full machine.
+pub const SYMBOLIC_TOROIDAL: &str = "symbolic_toroidal";
+/// The model the others are compared against.
+pub const REFERENCE_MODEL: &str = MULTIBODY;
+/// The (candidate, reference) pairs of the model-against-model errors:
+/// where the physics is the same (symbolic vs the equivalence
+/// configuration), and against the full machine, as the paper does with Adams.
+pub const COMPARISONS: [(&str, &str); 4] = [
+    (SYMBOLIC, MULTIBODY_EQUIVALENT),
+    (SYMBOLIC_TOROIDAL, MULTIBODY),
+    (SYMBOLIC, MULTIBODY),
+    (MULTIBODY_EQUIVALENT, MULTIBODY),
+];
+/// Directory of the manoeuvre files, relative to the repository root.
+pub const MANOEUVRE_DIR: &str = "fixtures/manoeuvres";
+/// The vehicle of the paper suite, relative to the repository root.
+pub const DEFAULT_VEHICLE: &str = "fixtures/vehicles/paper_awd.toml";
+/// The paper suite's manoeuvre files, in [`MANOEUVRE_DIR`], in report order.
+pub const SUITE_FILES: &[&str] = &[
+    "steady_turn.toml",
+    "minor_steer_torque.toml",
+    "minor_roll_target.toml",
+    "major_steer_torque.toml",
+    "accel_in_turn.toml",
+    "awd_vs_rwd.toml",
+    "torque_split_sweep.toml",
+];
+/// Name of the steady-turn manoeuvre (Figs. 5, 6).
+pub const STEADY_TURN: &str = "steady_turn";
+/// Name of the minor steering-torque manoeuvre (Figs. 6, 8, 9).
+pub const MINOR_STEER: &str = "minor_steer_torque";
+/// Name of the major steering-torque manoeuvre (Figs. 6, 8, 9).
+pub const MAJOR_STEER: &str = "major_steer_torque";
+/// Name of the acceleration in a turn (Fig. 7).
+pub const ACCEL_IN_TURN: &str = "accel_in_turn";
+/// Name of the RWD-against-AWD scenarios (Fig. 10).
+pub const AWD_VS_RWD: &str = "awd_vs_rwd";
+/// Case name of a manoeuvre that is not a sweep.
+pub const SINGLE_CASE: &str = "-";
+/// Root-locus speeds: from, to, step [m/s].
+pub const ROOT_LOCUS_SPEEDS_MPS: (f64, f64, f64) = (2.0, 40.0, 1.0);
