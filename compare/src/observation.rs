@@ -1,5 +1,106 @@
 //! The signals every plant reports at one instant ([`Observation`], with a
 //! [`WheelSignals`] per tire): what the rider, the run, the analyses and the
-//! outputs read. A leaf: it uses nothing of the crate.
+//! outputs read. Defined here, by the comparison layer, so that neither
+//! model's crate owns the common signals; each plant maps its own onto them
+//! (the symbolic one field by field, [`From`] below). Uses nothing of the crate.
 
-pub use symbolic::sim::{Observation, WheelSignals};
+use serde::{Deserialize, Serialize};
+
+/// Per-wheel signals of one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct WheelSignals {
+    /// Practical longitudinal slip λ [-].
+    pub lambda: f64,
+    /// Slip angle α [rad].
+    pub alpha: f64,
+    /// Camber φ* [rad].
+    pub camber: f64,
+    /// Total theoretical slip σ [-].
+    pub sigma: f64,
+    /// Longitudinal force X [N].
+    pub fx: f64,
+    /// Lateral force Y [N].
+    pub fy: f64,
+    /// Vertical load Z [N].
+    pub fz: f64,
+    /// Overturning moment Mx [N m].
+    pub mx: f64,
+    /// Aligning moment Mz [N m].
+    pub mz: f64,
+    /// Wheel spin rate relative to its frame θ̇ [rad/s].
+    pub spin_rate: f64,
+}
+
+/// Everything observable at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Observation {
+    /// Time [s].
+    pub t: f64,
+    /// Position of A, inertial x [m].
+    pub x: f64,
+    /// Position of A, inertial y [m].
+    pub y: f64,
+    /// Yaw ψ [rad].
+    pub yaw: f64,
+    /// Roll φ [rad].
+    pub roll: f64,
+    /// Steer δ [rad].
+    pub steer: f64,
+    /// Horizontal speed of A [m/s].
+    pub speed: f64,
+    /// Forward velocity of A in Σ1 [m/s].
+    pub u: f64,
+    /// Lateral velocity of A in Σ1 [m/s].
+    pub v: f64,
+    /// Yaw rate ψ̇ [rad/s].
+    pub yaw_rate: f64,
+    /// Roll rate φ̇ [rad/s].
+    pub roll_rate: f64,
+    /// Steer rate δ̇ [rad/s].
+    pub steer_rate: f64,
+    /// Rear wheel signals.
+    pub rear: WheelSignals,
+    /// Front wheel signals.
+    pub front: WheelSignals,
+    /// Power delivered by the two drive torques [W].
+    pub drive_power: f64,
+}
+
+impl From<symbolic::sim::WheelSignals> for WheelSignals {
+    fn from(w: symbolic::sim::WheelSignals) -> Self {
+        Self {
+            lambda: w.lambda,
+            alpha: w.alpha,
+            camber: w.camber,
+            sigma: w.sigma,
+            fx: w.fx,
+            fy: w.fy,
+            fz: w.fz,
+            mx: w.mx,
+            mz: w.mz,
+            spin_rate: w.spin_rate,
+        }
+    }
+}
+
+impl From<symbolic::sim::Observation> for Observation {
+    fn from(o: symbolic::sim::Observation) -> Self {
+        Self {
+            t: o.t,
+            x: o.x,
+            y: o.y,
+            yaw: o.yaw,
+            roll: o.roll,
+            steer: o.steer,
+            speed: o.speed,
+            u: o.u,
+            v: o.v,
+            yaw_rate: o.yaw_rate,
+            roll_rate: o.roll_rate,
+            steer_rate: o.steer_rate,
+            drive_power: o.drive_power,
+            rear: o.rear.into(),
+            front: o.front.into(),
+        }
+    }
+}

@@ -9,14 +9,19 @@
 //! Axes follow the paper: x forward, y right, z down; SI units, angles in
 //! radians.
 
+mod axle;
+mod check;
 pub mod error;
+mod file;
 pub mod inertia;
+mod multibody_rules;
 pub mod multibody_spec;
 pub mod pacmc;
 pub mod ranges;
 pub mod scalar;
 pub mod spec;
 pub mod tire;
+mod tire_params;
 mod validate;
 
 pub use error::VehicleError;

@@ -24,8 +24,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::scalar::{Scalar, c};
 use crate::tire::{Slip, TireForces, theoretical_slip};
-use crate::{Scalar, TireParams, scalar::c};
+use crate::tire_params::TireParams;
 
 /// Combined-slip coefficients of the PAC-MC-style law (MF 5.2 names).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

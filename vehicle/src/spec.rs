@@ -5,11 +5,11 @@
 //! `fixtures/vehicles/paper_awd.toml`; its values are representative, not the
 //! paper's (its Tables 4–5 are missing from the seed).
 
-use std::path::Path;
-
 use serde::{Deserialize, Serialize};
 
-use crate::{Inertia, VehicleError};
+pub use crate::axle::{Axle, WheelId};
+use crate::inertia::Inertia;
+pub use crate::tire_params::TireParams;
 
 /// A complete motorcycle: geometry, masses, inertias, wheels, drivetrain,
 /// steering damper, aerodynamics and tires.
@@ -80,37 +80,6 @@ pub struct Frame {
     pub inertia: Inertia,
 }
 
-/// A pair of rear and front items.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Axle<T> {
-    pub rear: T,
-    pub front: T,
-}
-
-impl<T> Axle<T> {
-    /// The item of one wheel.
-    pub fn get(&self, w: WheelId) -> &T {
-        match w {
-            WheelId::Rear => &self.rear,
-            WheelId::Front => &self.front,
-        }
-    }
-}
-
-/// Which wheel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum WheelId {
-    Rear,
-    Front,
-}
-
-impl WheelId {
-    /// Both wheels, rear first.
-    pub const BOTH: [WheelId; 2] = [WheelId::Rear, WheelId::Front];
-}
-
 /// A wheel's own inertia. Its mass and rigid inertia are already part of
 /// its frame; these describe the spinning wheel.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -165,95 +134,7 @@ pub struct Drive {
     pub front_split: f64,
 }
 
-/// One tire property set in the paper's form (eqs. 18–25 and the residual
-/// aligning moment chosen in paper-notes).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TireParams {
-    /// Nominal load Zo [N] (eq. 19).
-    pub nominal_load: f64,
-    /// Longitudinal Magic Formula Bx [-] (eq. 20).
-    pub bx: f64,
-    /// Longitudinal shape factor Cx [-].
-    pub cx: f64,
-    /// Longitudinal peak Dx at Zo [N].
-    pub dx: f64,
-    /// Longitudinal curvature Ex [-].
-    pub ex: f64,
-    /// Lateral stiffness factor By [-] (eq. 21).
-    pub by: f64,
-    /// Lateral shape factor Cy [-].
-    pub cy: f64,
-    /// Lateral peak Dy at Zo [N].
-    pub dy: f64,
-    /// Lateral curvature Ey [-].
-    pub ey: f64,
-    /// Camber stiffness factor Bφ [1/rad].
-    pub b_phi: f64,
-    /// Camber shape factor Cφ [-].
-    pub c_phi: f64,
-    /// Camber curvature Eφ [-].
-    pub e_phi: f64,
-    /// Overturning coefficient qsx2 (camber) [1/rad] (eq. 22).
-    pub qsx2: f64,
-    /// Overturning coefficient qsx3 (lateral force) [-].
-    pub qsx3: f64,
-    /// Aligning coupling ssz2 (lateral force) [-] (eq. 23).
-    pub ssz2: f64,
-    /// Aligning coupling ssz3 (camber) [1/rad].
-    pub ssz3: f64,
-    /// Pneumatic trail peak Dt at Zo [m] (eq. 25).
-    pub dt: f64,
-    /// Pneumatic trail stiffness factor Bt [-].
-    pub bt: f64,
-    /// Pneumatic trail shape factor Ct [-].
-    pub ct: f64,
-    /// Pneumatic trail curvature Et [-].
-    pub et: f64,
-    /// Residual (camber twisting) aligning moment coefficient qdz8 [1/rad].
-    pub qdz8: f64,
-    /// Largest total theoretical slip σ the law is trusted for; beyond it a
-    /// run stops with a lost-tire status [-].
-    pub slip_limit: f64,
-}
-
 impl Vehicle {
-    /// Read, parse and validate a vehicle file.
-    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, VehicleError> {
-        let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| VehicleError::Io {
-            file: path.to_path_buf(),
-            source,
-        })?;
-        Self::from_toml_str(&text, path)
-    }
-
-    /// Parse and validate TOML text; `file` names the source in errors.
-    pub fn from_toml_str(text: &str, file: &Path) -> Result<Self, VehicleError> {
-        let v: Vehicle = toml::from_str(text).map_err(|e| {
-            let site = crate::error::toml_error_site(text, &e);
-            let field = site
-                .field
-                .map_or_else(String::new, |f| format!("field `{f}`: "));
-            VehicleError::Parse {
-                file: file.to_path_buf(),
-                message: format!(
-                    "line {}, column {}: {field}{}",
-                    site.line,
-                    site.column,
-                    e.message()
-                ),
-            }
-        })?;
-        v.validate(file)?;
-        Ok(v)
-    }
-
-    /// Check every rule; the first violation is returned.
-    pub fn validate(&self, file: &Path) -> Result<(), VehicleError> {
-        crate::validate::check(self, file)
-    }
-
     /// Total mass Mr + Mf [kg].
     pub fn total_mass(&self) -> f64 {
         self.rear_frame.mass + self.front_frame.mass

@@ -11,7 +11,8 @@
 //! left, i.e. the wheel heads to the right of its path; both give positive
 //! forces. Positive camber leans the wheel to the right and pushes it right.
 
-use crate::{Scalar, TireParams, scalar::c};
+use crate::scalar::{Scalar, c};
+use crate::tire_params::TireParams;
 
 /// Regularization of the total theoretical slip σ = √(σx² + σy² + s²) [-].
 ///

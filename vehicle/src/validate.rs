@@ -2,146 +2,13 @@
 
 use std::path::Path;
 
-use crate::ranges::{self as r, Range, fmt_value};
-use crate::{Inertia, TireParams, Vehicle, VehicleError};
+use crate::check::{Checker, INERTIA_SLACK};
+use crate::error::VehicleError;
+use crate::ranges::{self as r, fmt_value};
+use crate::spec::Vehicle;
 
 /// Tolerance of the geometric consistency rule a = (l + t) cos ε [m].
 pub const GEOMETRY_TOLERANCE_M: f64 = 1e-3;
-/// Relative slack of the inertia inequalities (rounding of the user's data) [-].
-const INERTIA_SLACK: f64 = 1e-12;
-
-/// Builds the errors of one file's rules: file, field (under a prefix),
-/// value, rule. Shared by every section of the vehicle file.
-pub(crate) struct Checker<'a> {
-    file: &'a Path,
-    prefix: &'static str,
-}
-
-impl<'a> Checker<'a> {
-    /// Rules of the fields of `file`, named under `prefix` (e.g. `multibody.`).
-    pub(crate) fn new(file: &'a Path, prefix: &'static str) -> Self {
-        Self { file, prefix }
-    }
-
-    pub(crate) fn fail(&self, field: &str, value: f64, rule: &str) -> VehicleError {
-        VehicleError::Invalid {
-            file: self.file.to_path_buf(),
-            field: format!("{}{field}", self.prefix),
-            value: fmt_value(value),
-            rule: rule.to_string(),
-        }
-    }
-    pub(crate) fn finite(&self, field: &str, v: f64) -> Result<(), VehicleError> {
-        if v.is_finite() {
-            Ok(())
-        } else {
-            Err(self.fail(field, v, "must be a finite number"))
-        }
-    }
-    /// The documented physical range of the field (see [`crate::ranges`]).
-    pub(crate) fn within(&self, field: &str, v: f64, range: &Range) -> Result<(), VehicleError> {
-        range.check(v).map_err(|rule| self.fail(field, v, &rule))
-    }
-    /// An inertia tensor: diagonal entries in `diagonal`, products in
-    /// `products`, positive definite, triangle inequality.
-    pub(crate) fn inertia(
-        &self,
-        field: &str,
-        i: &Inertia,
-        diagonal: &Range,
-        products: &Range,
-    ) -> Result<(), VehicleError> {
-        for (name, v) in [("xx", i.xx), ("yy", i.yy), ("zz", i.zz)] {
-            self.within(&format!("{field}.{name}"), v, diagonal)?;
-        }
-        for (name, v) in [("xy", i.xy), ("xz", i.xz), ("yz", i.yz)] {
-            self.within(&format!("{field}.{name}"), v, products)?;
-        }
-        let m = i.matrix();
-        let minor2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-        let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-        if !(m[0][0] > 0.0 && minor2 > 0.0 && det > 0.0) {
-            return Err(self.fail(field, det, "inertia tensor must be positive definite (leading minors > 0; value is the determinant)"));
-        }
-        let p = i.principal_moments();
-        let scale = p[2];
-        if p[0] + p[1] < p[2] * (1.0 - INERTIA_SLACK) || p[0] + p[1] - p[2] < -INERTIA_SLACK * scale
-        {
-            return Err(self.fail(field, p[0] + p[1] - p[2], "principal moments must satisfy the triangle inequality I1 + I2 >= I3 (value is I1 + I2 - I3)"));
-        }
-        Ok(())
-    }
-    fn tire(&self, field: &str, t: &TireParams) -> Result<(), VehicleError> {
-        let f = |name: &str| format!("{field}.{name}");
-        self.within(&f("nominal_load"), t.nominal_load, &r::NOMINAL_LOAD)?;
-        for (name, v, range) in [
-            ("bx", t.bx, &r::MF_STIFFNESS_FACTOR),
-            ("cx", t.cx, &r::MF_SHAPE),
-            ("dx", t.dx, &r::MF_PEAK),
-            ("ex", t.ex, &r::MF_CURVATURE),
-            ("by", t.by, &r::MF_STIFFNESS_FACTOR),
-            ("cy", t.cy, &r::MF_SHAPE),
-            ("dy", t.dy, &r::MF_PEAK),
-            ("ey", t.ey, &r::MF_CURVATURE),
-            ("b_phi", t.b_phi, &r::CAMBER_FACTOR),
-            ("c_phi", t.c_phi, &r::MF_SHAPE_OPTIONAL),
-            ("e_phi", t.e_phi, &r::MF_CURVATURE),
-            ("qsx2", t.qsx2, &r::CAMBER_COUPLING),
-            ("qsx3", t.qsx3, &r::FORCE_COUPLING),
-            ("ssz2", t.ssz2, &r::FORCE_COUPLING),
-            ("ssz3", t.ssz3, &r::CAMBER_COUPLING),
-            ("dt", t.dt, &r::PNEUMATIC_TRAIL),
-            ("bt", t.bt, &r::MF_STIFFNESS_FACTOR),
-            ("ct", t.ct, &r::MF_SHAPE_OPTIONAL),
-            ("et", t.et, &r::MF_CURVATURE),
-            ("qdz8", t.qdz8, &r::CAMBER_COUPLING),
-            ("slip_limit", t.slip_limit, &r::SLIP_LIMIT),
-        ] {
-            // C ≥ 2 and E > 1 get their own, more telling message below.
-            let shape = matches!(name, "cx" | "cy") && v >= 2.0 && v.is_finite();
-            let curvature =
-                matches!(name, "ex" | "ey" | "e_phi" | "et") && v > 1.0 && v.is_finite();
-            if !shape && !curvature {
-                self.within(&f(name), v, range)?;
-            }
-        }
-        for (name, v) in [("ex", t.ex), ("ey", t.ey), ("e_phi", t.e_phi), ("et", t.et)] {
-            if v > 1.0 {
-                return Err(self.fail(
-                    &f(name),
-                    v,
-                    "Magic Formula curvature E must be <= 1 (E > 1 folds the curve back)",
-                ));
-            }
-        }
-        if t.cx >= 2.0 || t.cy >= 2.0 {
-            let (n, v) = if t.cx >= 2.0 {
-                ("cx", t.cx)
-            } else {
-                ("cy", t.cy)
-            };
-            return Err(self.fail(&f(n), v, "Magic Formula shape factor C must be < 2 (the force would change sign at large slip)"));
-        }
-        for (name, b, c, d) in [("bx", t.bx, t.cx, t.dx), ("by", t.by, t.cy, t.dy)] {
-            let stiffness = b * c * d;
-            if stiffness > r::MAX_SLIP_STIFFNESS_N {
-                return Err(self.fail(
-                    &f(name),
-                    b,
-                    &format!(
-                        "gives a slip stiffness B·C·D = {} N above the stiff-tire limit {} N",
-                        fmt_value(stiffness),
-                        fmt_value(r::MAX_SLIP_STIFFNESS_N)
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-}
-
 /// Apply every rule, returning the first violation: each field in its
 /// documented range ([`crate::ranges`]), then the consistency rules.
 pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
@@ -286,7 +153,7 @@ pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
     k.tire("tires.rear", &v.tires.rear)?;
     k.tire("tires.front", &v.tires.front)?;
     if let Some(m) = &v.multibody {
-        crate::multibody_spec::validate(m, v, file)?;
+        crate::multibody_rules::validate(m, v, file)?;
     }
     Ok(())
 }

@@ -28,7 +28,7 @@ impl From<Failure> for RunFailure {
 
 impl Plant for Simulator<'_> {
     fn observe(&self) -> Observation {
-        Simulator::observe(self)
+        Simulator::observe(self).into()
     }
 
     fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {
