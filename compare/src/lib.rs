@@ -28,7 +28,6 @@ pub mod regress;
 pub mod report;
 pub mod run;
 pub mod scenario;
-pub mod signals;
 pub mod suite;
 
 pub use observation::{Observation, WheelSignals};

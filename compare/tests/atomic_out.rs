@@ -64,7 +64,7 @@ fn a_second_run_replaces_the_output_and_the_manifest_matches_it() {
     for f in files {
         let bytes = fs::read(out.join(f["path"].as_str().unwrap())).unwrap();
         assert_eq!(f["size"].as_u64().unwrap(), bytes.len() as u64);
-        let hash = compare::report::sha256::hex_digest(&bytes);
+        let hash = compare::report::staging::sha256_hex(&bytes);
         assert_eq!(f["sha256"].as_str().unwrap(), hash);
     }
     // Nothing left beside it but the lock file.

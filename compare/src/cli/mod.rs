@@ -149,7 +149,11 @@ pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
     // SIGINT/SIGTERM: remove this run's staging directories, then exit as
     // a shell expects of a signalled process (128 + signal number).
-    if let Err(e) = ::compare::signals::install(staging::cleanup_active, EXIT_INTERRUPTED) {
+    // `ctrlc` runs the handler on its own thread, outside signal context.
+    if let Err(e) = ctrlc::set_handler(|| {
+        staging::cleanup_active();
+        std::process::exit(EXIT_INTERRUPTED);
+    }) {
         eprintln!(
             "warning: no signal handler, an interrupted run leaves its staging directory: {e}"
         );

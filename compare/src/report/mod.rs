@@ -10,7 +10,6 @@ pub mod markdown;
 pub mod mcap_log;
 pub mod output;
 pub mod plan;
-pub mod sha256;
 pub mod staging;
 pub mod write;
 

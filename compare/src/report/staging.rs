@@ -263,10 +263,44 @@ pub fn manifest_of(dir: &Path) -> Result<Manifest, OutputError> {
             files.push(ManifestEntry {
                 path: rel,
                 size: bytes.len() as u64,
-                sha256: crate::report::sha256::hex_digest(&bytes),
+                sha256: sha256_hex(&bytes),
             });
         }
     }
     files.sort_by(|a, b| a.path.cmp(&b.path));
     Ok(Manifest { files })
+}
+
+/// The SHA-256 digest of `bytes` in lower-case hex (the `sha2` crate), as
+/// `manifest.json` lists it.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::{Digest as _, Sha256};
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference: the FIPS 180-4 / NIST example vectors, including the
+    /// two-block padding case. Bug caught: a digest printed in another form
+    /// (upper case, dropped leading zeros) than `manifest.json` promises.
+    #[test]
+    fn nist_vectors() {
+        assert_eq!(
+            sha256_hex(b""),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"
+        );
+        assert_eq!(
+            sha256_hex(b"abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+        );
+        assert_eq!(
+            sha256_hex(b"abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1"
+        );
+    }
 }
