@@ -28,6 +28,8 @@ use compare::trim_report::TrimReport;
 use compare::{Manoeuvre, RunResult};
 use compare::{regress, report};
 
+mod sweep_cmd;
+
 /// The vehicle used when `--vehicle` is not given, relative to the repository root.
 const DEFAULT_VEHICLE: &str = "fixtures/vehicles/paper_awd.toml";
 /// The output directory of `reproduce` when `--out` is not given.
@@ -106,6 +108,8 @@ enum Command {
     Compare(CompareArgs),
     /// Run the paper suite and compare every metric with fixtures/golden/.
     Regress(RegressArgs),
+    /// Run a parameter plan (or shard i/N of it) into one table; or merge the shards' tables.
+    Sweep(sweep_cmd::SweepArgs),
 }
 
 #[derive(Debug, Args)]
@@ -303,6 +307,9 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => cmd_reproduce(&a),
         Command::Compare(a) => cmd_compare(&a),
         Command::Regress(a) => cmd_regress(&a),
+        Command::Sweep(a) => {
+            sweep_cmd::run(&a).map(|ok| if ok { Outcome::Ok } else { Outcome::RunFailed })
+        }
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::from(EXIT_OK),

@@ -1,0 +1,161 @@
+//! One manoeuvre on one model, in memory: the run of `awd simulate` with the
+//! metrics of `awd compare`, for callers that hold a [`Vehicle`] and a
+//! [`Manoeuvre`] rather than files (parameter sweeps, the Python package).
+//!
+//! The run goes through [`Suite::run`] with a one-entry suite, so its
+//! samples, status and metrics are those the CLI reports for the same
+//! inputs; the symbolic model's tire shape follows the manoeuvre's
+//! `tire_shape` as in `awd simulate`.
+
+use std::path::Path;
+
+use symbolic::sim::SimConfig;
+use symbolic::{Options, TireShape};
+use vehicle::Vehicle;
+
+use crate::budget::{self, BudgetError};
+use crate::manoeuvre::Manoeuvre;
+use crate::report::{
+    self, CaseComparison, CaseSummary, Entry, MULTIBODY, MULTIBODY_EQUIVALENT, Suite, SuiteConfig,
+};
+use crate::run::RunResult;
+
+/// Why a run could not start.
+#[derive(Debug, thiserror::Error)]
+pub enum SingleRunError {
+    /// The model name is not one of [`report::MODELS`].
+    #[error("unknown model `{name}`; known: {}", report::MODELS.join(", "))]
+    UnknownModel {
+        /// The name given.
+        name: String,
+    },
+    /// The run would exceed a run-size budget.
+    #[error(transparent)]
+    Budget(#[from] BudgetError),
+    /// The manoeuvre cannot run on this model (e.g. a road on the symbolic model).
+    #[error("{0}")]
+    Refused(String),
+}
+
+/// A finished run: the samples and the summary with the metrics.
+#[derive(Debug, Clone)]
+pub struct SingleRun {
+    /// The run (samples, status, failure, timings).
+    pub result: RunResult,
+    /// Status and metrics as in `awd compare`'s `summary.json`.
+    pub case: CaseSummary,
+}
+
+/// The suite configuration of `models` on `vehicle_file`, with the
+/// symbolic options `awd simulate` uses for `m` (thin unless the
+/// manoeuvre asks for toroidal tires); no root locus.
+fn config(vehicle_file: &Path, m: &Manoeuvre, models: &[&str]) -> SuiteConfig {
+    let symbolic_options = match m.tire_shape.unwrap_or_default() {
+        TireShape::Thin => Options::default(),
+        TireShape::Toroidal => Options::toroidal(),
+    };
+    SuiteConfig {
+        vehicle_file: vehicle_file.to_path_buf(),
+        manoeuvre_files: vec![Path::new(&m.name).to_path_buf()],
+        models: models.iter().map(|s| s.to_string()).collect(),
+        symbolic_options,
+        sim: SimConfig::default(),
+        root_locus_speeds_mps: Vec::new(),
+        multibody_root_locus_speeds_mps: Vec::new(),
+    }
+}
+
+/// Refuse what `awd simulate` refuses before running `m` on `model`.
+fn check(m: &Manoeuvre, model: &str) -> Result<(), SingleRunError> {
+    if !report::MODELS.contains(&model) {
+        return Err(SingleRunError::UnknownModel {
+            name: model.to_string(),
+        });
+    }
+    let multibody = model == MULTIBODY || model == MULTIBODY_EQUIVALENT;
+    if !multibody {
+        crate::road_file::refuse_for_symbolic(m).map_err(SingleRunError::Refused)?;
+    }
+    budget::check(m, multibody.then_some(multibody::Config::default().dt_s))?;
+    Ok(())
+}
+
+/// A one-entry suite of `m` on `models`.
+fn suite(vehicle: &Vehicle, vehicle_file: &Path, m: &Manoeuvre, models: &[&str]) -> Suite {
+    let config = config(vehicle_file, m, models);
+    let file = config.manoeuvre_files[0].clone();
+    Suite {
+        config,
+        vehicle: vehicle.clone(),
+        entries: vec![(file, Entry::Single(m.clone()))],
+    }
+}
+
+/// Run `m` on the model named `model` (one of [`report::MODELS`]);
+/// `vehicle_file` names the vehicle in the outputs. A run that fails
+/// (capsized, diverged, …) is a result with that status, not an error.
+pub fn simulate(
+    vehicle: &Vehicle,
+    vehicle_file: &Path,
+    m: &Manoeuvre,
+    model: &str,
+) -> Result<SingleRun, SingleRunError> {
+    check(m, model)?;
+    let mut run = suite(vehicle, vehicle_file, m, &[model]).run(&|_, _| {});
+    let case = run
+        .summary
+        .manoeuvres
+        .pop()
+        .and_then(|mut s| s.cases.pop())
+        .ok_or_else(|| SingleRunError::Refused("the suite produced no case".into()))?;
+    let result = run
+        .runs
+        .pop()
+        .map(|r| r.result)
+        .ok_or_else(|| SingleRunError::Refused("the suite produced no run".into()))?;
+    Ok(SingleRun { result, case })
+}
+
+/// Every model on `m` (the runs of `awd compare`): each run's status and
+/// metrics, and the model-against-model errors.
+pub fn compare_models(
+    vehicle: &Vehicle,
+    vehicle_file: &Path,
+    m: &Manoeuvre,
+) -> Result<(Vec<CaseSummary>, Vec<CaseComparison>), SingleRunError> {
+    for model in report::MODELS {
+        check(m, model)?;
+    }
+    let mut run = suite(vehicle, vehicle_file, m, report::MODELS).run(&|_, _| {});
+    let s = run
+        .summary
+        .manoeuvres
+        .pop()
+        .ok_or_else(|| SingleRunError::Refused("the suite produced no manoeuvre".into()))?;
+    Ok((s.cases, s.comparisons))
+}
+
+/// The time series of a run as named columns, the names and values of
+/// `timeseries.csv` (its own CSV, read back: shortest round-trip numbers,
+/// so exact; an empty cell is NaN).
+pub fn columns(result: &RunResult) -> Vec<(String, Vec<f64>)> {
+    let text = crate::output::timeseries_csv_with_extras(
+        &result.samples,
+        None,
+        &result.extra_columns,
+        &result.extras,
+    );
+    let mut lines = text.lines();
+    let mut cols: Vec<(String, Vec<f64>)> = lines
+        .next()
+        .unwrap_or_default()
+        .split(',')
+        .map(|h| (h.to_string(), Vec::with_capacity(result.samples.len())))
+        .collect();
+    for line in lines {
+        for (cell, (_, v)) in line.split(',').zip(cols.iter_mut()) {
+            v.push(cell.parse().unwrap_or(f64::NAN));
+        }
+    }
+    cols
+}
