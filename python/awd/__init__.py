@@ -1,0 +1,35 @@
+"""The AWD motorcycle workbench from Python.
+
+A thin layer over the Rust crates of the workbench (Bonci, Longhi, Scala,
+IEEE Access 2020): the vehicle and manoeuvre descriptions, the symbolic
+model's trim and modes, runs of the symbolic and multibody models, the
+model-against-model comparison, and parameter sweeps on Dask. No physics
+is computed in Python; SI units and radians throughout.
+
+>>> import awd
+>>> v = awd.Vehicle.load("fixtures/vehicles/paper_awd.toml")
+>>> awd.trim(v, speed=15.0, yaw_rate=0.075)["roll_deg"]      # doctest: +SKIP
+>>> m = awd.Manoeuvre.load("fixtures/manoeuvres/steady_turn.toml")
+>>> run = awd.simulate(v.replace({"drive.front_split": 0.3}), m)
+>>> run.status, run.columns["roll_rad"][-1]                 # doctest: +SKIP
+"""
+
+from ._awd import MODELS, InputError, Manoeuvre, SolverError, Vehicle
+from ._results import Run, compare, linearize, simulate, trim
+from .sweep import Simulation, grid_points, sweep
+
+__all__ = [
+    "MODELS",
+    "InputError",
+    "Manoeuvre",
+    "Run",
+    "Simulation",
+    "SolverError",
+    "Vehicle",
+    "compare",
+    "grid_points",
+    "linearize",
+    "simulate",
+    "sweep",
+    "trim",
+]
