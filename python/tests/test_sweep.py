@@ -104,12 +104,14 @@ def test_cli_sweep_shards_merge_and_match_the_package(vehicle, short_steer, shor
     bad = run_cli("sweep", "--merge", str(s0), "--out", str(tmp_path / "half"), check=False)
     assert bad.returncode == 1 and "is in no shard" in bad.stderr
 
-    cli = pd.read_csv(whole / "table.csv", float_precision="round_trip")
+    # Read as text and parse with float(): exact for shortest round-trip numbers.
+    cli = pd.read_csv(whole / "table.csv", dtype=str, keep_default_na=False)
     grid = {"vehicle.drive.front_split": [0.0, 0.5, 1.5], "manoeuvre.initial.speed_mps": [12.0, 15.0]}
     py = awd.sweep(grid, awd.Simulation(vehicle, short_steer), scheduler="serial")
     assert list(cli.columns) == list(py.columns)
     assert list(cli["status"]) == list(py["status"]) == ["ok", "ok", "ok", "ok", "invalid_input", "invalid_input"]
-    assert list(cli["failure_message"].fillna("")) == list(py["failure_message"].fillna(""))
+    assert list(cli["failure_message"]) == list(py["failure_message"].fillna(""))
     numeric = [c for c in py.columns if c not in ("status", "failure_message")]
     for c in numeric:
-        np.testing.assert_array_equal(cli[c].to_numpy(float), py[c].to_numpy(float), err_msg=c)
+        values = np.array([float(x) if x else np.nan for x in cli[c]])
+        np.testing.assert_array_equal(values, py[c].to_numpy(float), err_msg=c)
