@@ -79,7 +79,10 @@ fn merge_wants_every_run_once_from_one_plan() {
     let ok = sweep_plan::merge(&[part(&[1], "a"), part(&[0, 2], "a")]).unwrap();
     assert_eq!(ok.rows.iter().map(|r| r.run).collect::<Vec<_>>(), [0, 1, 2]);
     let missing = sweep_plan::merge(&[part(&[0, 2], "a")]).unwrap_err();
-    assert!(missing.to_string().contains("run 1 is in no shard"), "{missing}");
+    assert!(
+        missing.to_string().contains("run 1 is in no shard"),
+        "{missing}"
+    );
     let twice = sweep_plan::merge(&[part(&[0, 1], "a"), part(&[1, 2], "a")]).unwrap_err();
     assert!(twice.to_string().contains("more than one shard"), "{twice}");
     let other = sweep_plan::merge(&[part(&[0], "a"), part(&[1, 2], "b")]).unwrap_err();
