@@ -22,13 +22,16 @@
 
 pub mod analysis;
 pub mod observation;
+pub mod overrides;
 pub mod parallel;
 pub mod plant;
 pub mod regress;
 pub mod report;
 pub mod run;
 pub mod scenario;
+pub mod single_run;
 pub mod suite;
+pub mod sweep_plan;
 
 pub use observation::{Observation, WheelSignals};
 pub use plant::controls::Controls;

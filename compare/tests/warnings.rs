@@ -108,7 +108,10 @@ fn a_frame_that_holds_its_parts_gives_no_warning() {
             "inertia = { xx = 3.3, yy = 3.6, zz = 0.6 }",
             "inertia = { xx = 4.0, yy = 4.5, zz = 1.5 }",
         );
-    assert!(text.contains("xx = 4.0"), "the fixture's front inertia line moved");
+    assert!(
+        text.contains("xx = 4.0"),
+        "the fixture's front inertia line moved"
+    );
     let v = Vehicle::from_toml_str(&text, Path::new("roomy.toml")).unwrap();
     let split = plant_split(&v);
     assert!(split.front_excess.iter().flatten().all(|&x| x == 0.0));

@@ -7,6 +7,7 @@ mod linearize;
 mod regress;
 mod reproduce;
 mod simulate;
+mod sweep;
 mod trim;
 
 use std::io::IsTerminal as _;
@@ -97,6 +98,8 @@ pub(crate) enum Command {
     Compare(compare::CompareArgs),
     /// Run the paper suite and compare every metric with fixtures/golden/.
     Regress(regress::RegressArgs),
+    /// Run a parameter plan (or shard i/N of it) into one table; or merge the shards' tables.
+    Sweep(sweep::SweepArgs),
 }
 
 /// Tire cross-section of the symbolic model (`--tire-shape`).
@@ -165,6 +168,9 @@ pub(crate) fn main() -> ExitCode {
         Command::Reproduce(a) => reproduce::cmd_reproduce(&a),
         Command::Compare(a) => compare::cmd_compare(&a),
         Command::Regress(a) => regress::cmd_regress(&a),
+        Command::Sweep(a) => {
+            sweep::run(&a).map(|ok| if ok { Outcome::Ok } else { Outcome::RunFailed })
+        }
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::from(EXIT_OK),

@@ -323,8 +323,9 @@ pub(crate) fn figure_plan(run: &SuiteRun) -> Vec<PlannedFigure> {
                 let mut models = vec![(SYMBOLIC.to_string(), run.summary.root_locus.clone())];
                 models.extend(
                     run.summary
-                        .multibody_root_locus
+                        .toroidal_root_locus
                         .iter()
+                        .chain(&run.summary.multibody_root_locus)
                         .map(|l| (l.model.clone(), l.points.clone())),
                 );
                 figs::family_figure(&models)

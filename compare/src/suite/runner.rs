@@ -10,7 +10,7 @@ use symbolic::balance;
 use vehicle::Vehicle;
 
 use crate::analysis::family_modes::family_modes;
-use crate::analysis::multibody_locus::multibody_root_locus;
+use crate::analysis::multibody_locus::{ModelLocus, multibody_root_locus};
 use crate::analysis::root_locus::root_locus;
 use crate::analysis::steady_family::toroidal_options;
 use crate::parallel::parallel_map;
@@ -212,6 +212,22 @@ impl Suite {
             root_locus(&model, &self.config.root_locus_speeds_mps);
         let multibody_root_locus =
             multibody_root_locus(&self.vehicle, &self.config.multibody_root_locus_speeds_mps);
+        // The toroidal symbolic model's locus, beside the thin one's in the figure.
+        let toroidal_root_locus = if self.config.models.iter().any(|m| m == SYMBOLIC_TOROIDAL)
+            && !self.config.root_locus_speeds_mps.is_empty()
+        {
+            let (points, failures) = crate::analysis::root_locus::root_locus(
+                &toroidal,
+                &self.config.root_locus_speeds_mps,
+            );
+            vec![ModelLocus {
+                model: SYMBOLIC_TOROIDAL.to_string(),
+                points,
+                failures,
+            }]
+        } else {
+            Vec::new()
+        };
         let root_locus_wall_s = started.elapsed().as_secs_f64();
         let steady_family = self.steady_family();
         let thin = self.config.symbolic_options;
@@ -249,6 +265,7 @@ impl Suite {
             steady_family,
             family_modes,
             multibody_root_locus,
+            toroidal_root_locus,
             figures: Vec::new(),
         };
         SuiteRun {

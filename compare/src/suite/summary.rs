@@ -119,6 +119,11 @@ pub struct SuiteSummary {
     /// torus-equivalent, full), from their own step maps.
     #[serde(default)]
     pub multibody_root_locus: Vec<ModelLocus>,
+    /// Weave, wobble and capsize of the toroidal symbolic model
+    /// (`symbolic_toroidal`), at the symbolic locus's speeds; empty when the
+    /// suite does not run that model.
+    #[serde(default)]
+    pub toroidal_root_locus: Vec<ModelLocus>,
     /// Figures of the whole suite, relative to the output directory.
     pub figures: Vec<String>,
 }
