@@ -79,8 +79,10 @@ def test_bad_input_raises(vehicle, short_steer):
 
 
 def test_the_gil_is_released_during_a_run(vehicle, short_steer):
-    """A Python thread keeps counting while a run is under way."""
-    m = short_steer.replace({"duration_s": 4.0})
+    """A Python thread keeps counting while a run is under way (the
+    multibody model: the generated symbolic run of a few seconds ends in
+    milliseconds, too soon to see the thread)."""
+    m = short_steer.replace({"duration_s": 8.0})
     counts = []
     done = threading.Event()
 
@@ -95,7 +97,7 @@ def test_the_gil_is_released_during_a_run(vehicle, short_steer):
     t.start()
     time.sleep(0.05)
     start = time.perf_counter()
-    run = awd.simulate(vehicle, m)
+    run = awd.simulate(vehicle, m, model="multibody_equivalent")
     end = time.perf_counter()
     done.set()
     t.join()
