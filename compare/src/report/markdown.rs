@@ -210,10 +210,16 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
                     &f.rows,
                     &summary.family_modes,
                 );
+                // A manoeuvre without cases labels its one case "-".
+                let case = if c.case == "-" {
+                    String::new()
+                } else {
+                    format!("{}: ", c.case)
+                };
                 let _ = writeln!(
                     o,
-                    "- {} `{}` vs `{}`: roll RMS {} of the reference's peak; {}.",
-                    c.case,
+                    "- {}`{}` vs `{}`: roll RMS {} of the reference's peak; {}.",
+                    case,
                     x.candidate,
                     x.reference,
                     x.roll
