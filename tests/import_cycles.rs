@@ -15,11 +15,9 @@ const CRATES: [&str; 4] = ["vehicle", "symbolic", "multibody", "compare"];
 
 /// Files of the circles still open (issue 11). A circle all of whose files
 /// are listed is tolerated, not required: drop the entries once those
-/// circles are gone. (multibody's `machine` ↔ `observe` ↔ `chatter` are gone.)
+/// circles are gone. (multibody's `machine` ↔ `observe` ↔ `chatter` and
+/// `modes` ↔ `modes::naming` are gone.)
 const KNOWN: &[&str] = &[
-    // modes/mod.rs holds `Mode`, which naming.rs returns (issue 11, open).
-    "multibody/src/modes/mod.rs",
-    "multibody/src/modes/naming.rs",
     // The generated evaluation (issue 10): model.rs records its structure
     // through codegen, which runs dynamics' AD passes, which dispatch to the
     // generated files, which return dynamics' types (issue 11, open).

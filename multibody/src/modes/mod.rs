@@ -10,6 +10,7 @@
 //! is rapier's first-order one at `config.dt_s`: λ carries its O(dt) error.
 
 pub mod jacobian;
+pub mod mode;
 pub mod naming;
 pub mod state;
 
@@ -20,6 +21,7 @@ use vehicle::Vehicle;
 use crate::config::Config;
 use crate::error::{BuildError, Failure};
 use crate::machine::Machine;
+pub use mode::Mode;
 use naming::{Participation, Weights};
 pub use state::{Component, StateLayout};
 
@@ -31,34 +33,6 @@ pub const DEFAULT_PERTURBATION: f64 = 1e-4;
 pub const DEFAULT_SETTLE_S: f64 = 3.0;
 /// Largest |Im λ| T accepted: below π, or the mode's frequency aliases [rad].
 pub const ALIAS_LIMIT_RAD: f64 = 0.9 * std::f64::consts::PI;
-
-/// Name of a mode, from its eigenvector and frequency.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Mode {
-    /// Low-frequency roll–yaw–steer oscillation.
-    Weave,
-    /// Steer-led oscillation above [`naming::WOBBLE_MIN_HZ`].
-    Wobble,
-    /// Slow roll-led real mode.
-    Capsize,
-    /// Vertical motion of the main frame (on the tires / the suspension).
-    Bounce,
-    /// Pitch of the main frame.
-    Pitch,
-    /// Oscillation led by the suspension travel (unsprung masses on the tires).
-    WheelHop,
-    /// Real mode led by the suspension travel.
-    Suspension,
-    /// Mode led by the relaxed tire slips (tire lag).
-    Relaxation,
-    /// Fast real mode led by the wheel spin rates.
-    WheelSpin,
-    /// Slow mode led by the forward speed.
-    Longitudinal,
-    /// Anything else.
-    Other,
-}
 
 /// One eigenvalue with its mode.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -5,7 +5,7 @@
 
 use rapier3d_f64::na::{Complex, DMatrix, DVector};
 
-use crate::modes::Mode;
+use crate::modes::mode::Mode;
 use crate::modes::state::{Component, StateLayout};
 
 /// Oscillatory lateral modes above this frequency with steer dominating
