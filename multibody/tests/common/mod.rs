@@ -1,6 +1,8 @@
 //! Shared helpers of the physics checks.
 #![allow(dead_code)]
 
+pub mod planar;
+
 use multibody::{Config, Machine};
 
 /// The default machine.
