@@ -107,3 +107,52 @@ fn suspension_modes_match_the_planar_model() {
         );
     }
 }
+
+/// Largest relative distance between the held planar model's hops and the
+/// analytic quarter cars [-] (the central differences' error, ≈ 1e-9).
+const TOL_QUARTER: f64 = 1e-6;
+
+/// Reference: the textbook quarter car m ü + c u̇ + k u = 0 of each wheel
+/// (front: sliders and wheel up the steering axis, the tire's rate times
+/// cos²ε; rear: the axle on its arc with the swingarm's inertia and the
+/// geared flywheel referred to the wheel), λ = −c/2m ± i √(k/m − (c/2m)²); against the planar model with
+/// its sprung body held and the tires' longitudinal force off. This checks
+/// the reference of the test above: its kinematics (the cos²ε, the arc, the
+/// swingarm's share) and its Hessian. The full model's (and the machine's) hops
+/// sit 12 % (front) and 18 % (rear) from the quarter cars, printed: the sprung body and the spin lag move them,
+/// which the full planar model captures.
+/// Catches: in the planar model, the fork axis or the swingarm arc wrong,
+/// the tire rate not projected, a mass or inertia dropped, the flywheel
+/// geared to the absolute instead of the relative spin.
+#[test]
+fn the_planar_model_held_reduces_to_the_quarter_cars() {
+    let v = common::vehicle();
+    let m = common::machine(&config());
+    let held = common::planar::held_hops(&m, &v);
+    let full = Linear::of(&m, &v, SPEED).eigenvalues(SLOWEST);
+    for (name, [mass, k, c]) in ["front", "rear"]
+        .into_iter()
+        .zip(common::planar::quarter_cars(&m, &v))
+    {
+        let re = -c / (2.0 * mass);
+        let quarter = Complex::new(re, (k / mass - re * re).sqrt());
+        let (near, d) = held
+            .iter()
+            .map(|s| (*s, (*s - quarter).norm() / quarter.norm()))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("two hops");
+        let coupled = full
+            .iter()
+            .map(|s| (*s - quarter).norm() / quarter.norm())
+            .fold(f64::INFINITY, f64::min);
+        println!(
+            "{name} quarter car {}; held model {}; distance {d:.2e}; full model's nearest {coupled:.2e}",
+            show(quarter),
+            show(near)
+        );
+        assert!(
+            d < TOL_QUARTER,
+            "{name}: held model {near} vs quarter car {quarter}"
+        );
+    }
+}

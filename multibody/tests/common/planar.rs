@@ -289,6 +289,101 @@ fn slip_stiffness(v: &vehicle::Vehicle, w: WheelId, load: f64) -> f64 {
     (x(SLIP_DIFF) - x(-SLIP_DIFF)) / (2.0 * SLIP_DIFF)
 }
 
+/// The mass matrix Σ m (J_xᵀ J_x + J_hᵀ J_h) + I J_θᵀ J_θ over the bodies.
+fn mass_matrix(bodies: &[Placed], j: &DMatrix<f64>) -> DMatrix<f64> {
+    let row = |i: usize| j.row(i).clone_owned();
+    let mut mass = DMatrix::zeros(NQ, NQ);
+    for (b, body) in bodies.iter().enumerate() {
+        let (jx, jh, ja) = (row(3 * b), row(3 * b + 1), row(3 * b + 2));
+        mass += (jx.transpose() * &jx + jh.transpose() * &jh) * body.mass
+            + ja.transpose() * &ja * body.pitch_inertia;
+    }
+    mass
+}
+
+/// The damping matrix: fork and swingarm dampers, radial tire dampers on
+/// the hubs' vertical velocities (`n_bodies` rows of three precede the hubs).
+fn damping(p: &Planar, j: &DMatrix<f64>, n_bodies: usize) -> DMatrix<f64> {
+    let mut damp = DMatrix::zeros(NQ, NQ);
+    damp[(3, 3)] += p.fork[1];
+    damp[(4, 4)] += p.swing[1];
+    for w in 0..2 {
+        let jz = j.row(3 * n_bodies + 2 * w + 1).clone_owned();
+        damp += jz.transpose() * &jz * p.tire[w][1];
+    }
+    damp
+}
+
+/// Quarter cars of the planar model: the sprung body held, the tires'
+/// longitudinal force off, the spins free (the Schur complement of their
+/// block of M); eigenvalues (im ≥ 0) of the (u_f, u_r) system.
+pub fn held_hops(m: &Machine, v: &vehicle::Vehicle) -> Vec<Complex<f64>> {
+    let p = Planar::of(m, v);
+    let q = equilibrium(&p);
+    let (_, hess) = gradient_hessian(&p, &q);
+    let j = jacobian_at(&p, &q);
+    let (bodies, _) = p.pose(&q);
+    let (mass, damp) = (mass_matrix(&bodies, &j), damping(&p, &j, bodies.len()));
+    let (held, spins) = ([3, 4], [5, 6]);
+    let block = |x: &DMatrix<f64>, r: [usize; 2], c: [usize; 2]| {
+        DMatrix::from_fn(2, 2, |i, j| x[(r[i], c[j])])
+    };
+    let pick = |x: &DMatrix<f64>| block(x, held, held);
+    let spin_inv = block(&mass, spins, spins)
+        .try_inverse()
+        .expect("spin inertias");
+    let reduced = pick(&mass) - block(&mass, held, spins) * spin_inv * block(&mass, spins, held);
+    let stiff = DMatrix::from_fn(2, 2, |r, c| hess[(held[r] - 1, held[c] - 1)]);
+    let minv = reduced.try_inverse().expect("unsprung masses");
+    let mut a = DMatrix::zeros(4, 4);
+    a[(0, 2)] = 1.0;
+    a[(1, 3)] = 1.0;
+    a.view_mut((2, 0), (2, 2)).copy_from(&(-&minv * stiff));
+    a.view_mut((2, 2), (2, 2))
+        .copy_from(&(-&minv * pick(&damp)));
+    a.complex_eigenvalues()
+        .iter()
+        .filter(|s| s.im >= 0.0)
+        .copied()
+        .collect()
+}
+
+/// The analytic quarter cars (front, rear): mass, stiffness and damping in
+/// the suspension coordinate. Front: the sliders and wheel m_u moving up the
+/// axis at caster ε, k_f + k_t cos²ε, c_f + c_t cos²ε. Rear: the axle on its
+/// arc (rise r over lever L), m = (m_w + f² m_s)(1 + r²/L²) + I_s/L² plus
+/// the flywheel J geared n:1 to the free wheel spin I_w (its rate n(φ̇ + β̇)):
+/// I_w J n² / ((I_w + J n²) L²); k_s + k_t less the arc's geometric
+/// stiffness (the axle's height curves by r/L² in u, under the static tire
+/// load less the unsprung weight, F_t − (m_w + f m_s) g); c_s + c_t.
+/// Returned as (m, k, c) [kg, N/m, N s/m].
+pub fn quarter_cars(m: &Machine, v: &vehicle::Vehicle) -> [[f64; 3]; 2] {
+    let p = Planar::of(m, v);
+    let ce = p.axis_up[1];
+    let front = [
+        p.sliders.mass + p.front_wheel.mass,
+        p.fork[0] + p.tire[1][0] * ce * ce,
+        p.fork[1] + p.tire[1][1] * ce * ce,
+    ];
+    let slope = p.arm[1] / p.lever;
+    let f = p.fraction;
+    let (_, hubs) = p.pose(&equilibrium(&p));
+    let tire_load = p.tire[0][0] * (p.tire[0][2] - hubs[0][1]);
+    let unsprung_weight = (p.rear_wheel.mass + f * p.swingarm.mass) * p.gravity;
+    let rise = -p.arm[1];
+    let rear = [
+        (p.rear_wheel.mass + f * f * p.swingarm.mass) * (1.0 + slope * slope)
+            + p.swingarm.pitch_inertia / (p.lever * p.lever)
+            + p.flywheel.as_ref().map_or(0.0, |(fw, n)| {
+                let (iw, jn) = (p.rear_wheel.pitch_inertia, fw.pitch_inertia * n * n);
+                iw * jn / ((iw + jn) * p.lever * p.lever)
+            }),
+        p.swing[0] + p.tire[0][0] - (tire_load - unsprung_weight) * rise / (p.lever * p.lever),
+        p.swing[1] + p.tire[0][1],
+    ];
+    [front, rear]
+}
+
 /// The linear model about straight running: ẏ = A y + B r, y the
 /// [`STATES`] (deviations from the equilibrium), r the road under each tire
 /// (rear, then front: height [m], its rate [m/s], its slope [-]). The slope
@@ -316,16 +411,9 @@ impl Linear {
         let j = jacobian_at(&p, &q);
         let (bodies, hubs) = p.pose(&q);
         let row = |i: usize| j.row(i).clone_owned();
-        let mut mass = DMatrix::zeros(NQ, NQ);
-        for (b, body) in bodies.iter().enumerate() {
-            let (jx, jh, ja) = (row(3 * b), row(3 * b + 1), row(3 * b + 2));
-            mass += (jx.transpose() * &jx + jh.transpose() * &jh) * body.mass
-                + ja.transpose() * &ja * body.pitch_inertia;
-        }
+        let mass = mass_matrix(&bodies, &j);
         let hub = |w: usize, axis: usize| row(3 * bodies.len() + 2 * w + axis);
-        let mut damp = DMatrix::zeros(NQ, NQ);
-        damp[(3, 3)] += p.fork[1];
-        damp[(4, 4)] += p.swing[1];
+        let damp = damping(&p, &j, bodies.len());
         let spec = v.multibody.as_ref().expect("multibody");
         let minv = mass.try_inverse().expect("mass matrix regular");
         let np = POSITIONS.len();
@@ -335,7 +423,6 @@ impl Linear {
         for (w, id) in [(0, WheelId::Rear), (1, WheelId::Front)] {
             let [k, c, radius] = p.tire[w];
             let jz = hub(w, 1);
-            damp += jz.transpose() * &jz * c;
             let load = k * (radius - hubs[w][1]);
             // The road lifts the tire spring's lower end and tilts its force.
             let jx = hub(w, 0);
