@@ -125,6 +125,17 @@ pub struct Config {
     /// rule of `multibody::chatter`); off only to show the chatter it prevents.
     #[serde(default = "stiffness_substeps_default")]
     pub stiffness_substeps: bool,
+    /// Tire overturning moment Mx [N m] of the tire law applied to the
+    /// wheels (and reported); off, Mx is zero and only the forces and the
+    /// aligning moment act. Exists so a check can switch Mx off and measure
+    /// its share of a steady turn's roll balance (`tests/tire_moments.rs`).
+    #[serde(default = "overturning_moment_default")]
+    pub overturning_moment: bool,
+}
+
+/// Serde default of [`Config::overturning_moment`]: on.
+fn overturning_moment_default() -> bool {
+    true
 }
 
 /// Serde default of [`Config::stiffness_substeps`]: on.
@@ -153,6 +164,7 @@ impl Default for Config {
             airborne_limit_s: DEFAULT_AIRBORNE_LIMIT_S,
             force_point: ForcePoint::UndeformedBottom,
             stiffness_substeps: true,
+            overturning_moment: true,
         }
     }
 }

@@ -133,7 +133,7 @@ pub(crate) fn evaluate(config: &Config, ts: &TireSetup, t: &Touch, slip: SlipSta
         alpha: slip.tan_alpha.atan(),
         camber: t.contact.camber,
     };
-    let forces = crate::tire::evaluate(
+    let mut forces = crate::tire::evaluate(
         config.tire_law,
         &ts.params,
         &ts.combined,
@@ -142,6 +142,9 @@ pub(crate) fn evaluate(config: &Config, ts: &TireSetup, t: &Touch, slip: SlipSta
         &tire_slip,
         t.mu,
     );
+    if !config.overturning_moment {
+        forces.mx = 0.0;
+    }
     WheelEval {
         contact: t.contact,
         kinematics: t.kinematics,

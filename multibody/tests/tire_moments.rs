@@ -1,6 +1,8 @@
 //! The tire wrench the engine receives at each wheel of the leaning,
 //! steered machine, against the tire law evaluated independently at the
-//! probed slips, load and camber (issue 8, item 1).
+//! probed slips, load and camber; and the steady turn's roll shift when the
+//! overturning moment Mx is switched off, against the roll moment balance
+//! (issue 8, item 1).
 
 mod common;
 
@@ -136,4 +138,176 @@ fn wheel_receives_the_laws_moments_and_the_forces_arm() {
             assert!(err < TOL, "{law:?} {w:?}: wrench off by {err:.3e} of |F| R");
         }
     }
+}
+
+/// Speed of the steady turn [m/s] (the paper's Sec. VII turn).
+const TURN_SPEED: f64 = 15.0;
+/// Yaw rate of the steady turn [rad/s] (200 m radius at 15 m/s).
+const TURN_YAW_RATE: f64 = 0.075;
+/// The yaw-rate target ramps from 0 over [start, end] [s], as in
+/// `fixtures/manoeuvres/steady_turn.toml`.
+const RAMP_START: f64 = 1.0;
+/// End of the yaw-rate ramp [s].
+const RAMP_END: f64 = 5.0;
+/// Length of the run [s].
+const TURN_DURATION: f64 = 30.0;
+/// Start of the averaging window [s]; it ends with the run.
+const WINDOW_START: f64 = 20.0;
+/// Control period of the rider's loops [s].
+const CONTROL_DT: f64 = 0.01;
+/// Speed loop: proportional gain [N m per m/s].
+const SPEED_KP: f64 = 400.0;
+/// Speed loop: integral gain [N m per m].
+const SPEED_KI: f64 = 400.0;
+/// Speed loop: drive torque preload, about the drag's at 15 m/s [N m].
+const SPEED_PRELOAD: f64 = 30.0;
+/// Yaw-rate loop: proportional gain [N m per rad/s] (paper's P2).
+const YAW_KP: f64 = 50.0;
+/// Yaw-rate loop: integral gain [N m per rad] (paper's I2).
+const YAW_KI: f64 = 150.0;
+/// Yaw-rate loop sign: counter-steering [-].
+const YAW_SIGN: f64 = -1.0;
+/// Largest relative error of the roll shift against the balance [-].
+const TOL_SHIFT: f64 = 0.02;
+/// Largest relative departure of the held yaw rate and speed from their
+/// targets, so both runs turn alike [-].
+const TOL_HELD: f64 = 1e-3;
+/// The shift must exceed the window's residual drift by this factor [-].
+const SIGNAL_TO_NOISE: f64 = 20.0;
+
+/// Means over the window of a steady turn.
+struct Turn {
+    /// Roll [rad].
+    roll: f64,
+    /// Sum of the two tires' Mx [N m].
+    mx: f64,
+    /// Yaw rate [rad/s].
+    yaw_rate: f64,
+    /// Speed [m/s].
+    speed: f64,
+    /// |mean roll over the window's first half − over its second| [rad].
+    drift: f64,
+}
+
+/// The full machine (default configuration, `overturning_moment` as given)
+/// brought into the steady turn by a speed PI (drive torque) and the
+/// paper's yaw-rate PI (steering torque); means over the window.
+fn steady_turn(overturning_moment: bool) -> Turn {
+    let cfg = Config {
+        overturning_moment,
+        ..Config::default()
+    };
+    let mut m = common::machine(&cfg);
+    m.set_straight_running(TURN_SPEED);
+    let (mut i_speed, mut i_yaw) = (0.0, 0.0);
+    let n = (TURN_DURATION / CONTROL_DT).round() as usize;
+    let mut window = Vec::new();
+    for k in 0..n {
+        let t = k as f64 * CONTROL_DT;
+        let o = m.observe();
+        let ramp = ((t - RAMP_START) / (RAMP_END - RAMP_START)).clamp(0.0, 1.0);
+        let (e_speed, e_yaw) = (TURN_SPEED - o.speed, TURN_YAW_RATE * ramp - o.yaw_rate);
+        let inputs = Inputs {
+            tau_rear: SPEED_KP * e_speed + SPEED_KI * i_speed + SPEED_PRELOAD,
+            tau_steer: YAW_SIGN * (YAW_KP * e_yaw + YAW_KI * i_yaw),
+            ..Inputs::default()
+        };
+        i_speed += e_speed * CONTROL_DT;
+        i_yaw += e_yaw * CONTROL_DT;
+        m.advance(&inputs, CONTROL_DT).expect("steady turn");
+        if t >= WINDOW_START {
+            let o = m.observe();
+            window.push([o.roll, o.rear.mx + o.front.mx, o.yaw_rate, o.speed]);
+        }
+    }
+    let mean = |s: &[[f64; 4]], i: usize| s.iter().map(|r| r[i]).sum::<f64>() / s.len() as f64;
+    let (a, b) = window.split_at(window.len() / 2);
+    Turn {
+        roll: mean(&window, 0),
+        mx: mean(&window, 1),
+        yaw_rate: mean(&window, 2),
+        speed: mean(&window, 3),
+        drift: (mean(a, 0) - mean(b, 0)).abs(),
+    }
+}
+
+/// Reference: the roll moment balance of the whole machine about the line
+/// through the force points P (a crown radius ρ below each crown centre, the
+/// static deflection δ = Z/k below the road), in a steady turn at speed V
+/// and yaw rate Ω (ay = V Ω held by the rider's loops):
+/// f(φ) = M g h′ sin φ − M ay (ρ + h′ cos φ) + Ω Hs cos φ + ΣMx + c = 0,
+/// with h′ = h − (ρ − δ) the mass centre's distance from the crown centres'
+/// line (ρ − δ interpolated between the wheels at the mass centre's place,
+/// b/w = Zf/(Zr + Zf)), Hs = Σ I θ̇ + J n θ̇r the spin momenta, c the
+/// terms that do not move with Mx (the lateral forces at P, δ below the
+/// road, ΣY = M ay in both runs; steer internal). Switching Mx off shifts
+/// the roll by Δφ = ΣMx / K, K = ∂f/∂φ = M g h′ cos φ + M ay h′ sin φ −
+/// Ω Hs sin φ (the frame's own Ω² (Iyy − Izz) sin φ cos φ is < 0.1 N m,
+/// left out; the centrifugal term is 1.5 % of K). Compared with the
+/// machine's roll shift (≈ 0.2°), to 2 % of it (measured 0.2 %).
+/// Catches: Mx not applied or applied twice (shift 0 or doubled), with the
+/// wrong sign (shift reversed), `overturning_moment` not switching it off,
+/// or a roll stiffness not the toroidal tire's (planted: the thin-disc
+/// contact, `thin_tires`, puts the shift 11.5 % below this balance).
+#[test]
+fn switching_mx_off_shifts_the_steady_roll_by_the_moment_balance() {
+    let v = common::vehicle();
+    let spec = v.multibody.as_ref().unwrap();
+    let on = steady_turn(true);
+    let off = steady_turn(false);
+    let shift = off.roll - on.roll;
+    // The roll stiffness of the balance, by hand from the vehicle file.
+    let loads = v.static_loads();
+    let front_share = loads.front / (loads.rear + loads.front);
+    let g = &v.geometry;
+    let axis_rear = g.rear_crown_radius - loads.rear / spec.tires.rear.radial_stiffness;
+    let axis_front = g.front_crown_radius - loads.front / spec.tires.front.radial_stiffness;
+    let axis = (1.0 - front_share) * axis_rear + front_share * axis_front;
+    let h = v.mass_centre_height() - axis;
+    let (mass, grav) = (v.total_mass(), v.gravity);
+    let ay = on.speed * on.yaw_rate;
+    let spin = |w: WheelId| -on.speed / v.radius(w);
+    let fly = &v.flywheels;
+    let hs = (v.wheels.rear.spin_inertia + fly.rear.inertia * fly.rear.ratio) * spin(WheelId::Rear)
+        + (v.wheels.front.spin_inertia + fly.front.inertia * fly.front.ratio)
+            * spin(WheelId::Front);
+    let (s, c) = on.roll.sin_cos();
+    let stiffness = mass * grav * h * c + mass * ay * h * s - on.yaw_rate * hs * s;
+    let want = on.mx / stiffness;
+    let err = (shift / want - 1.0).abs();
+    println!(
+        "steady turn: roll {:.4}° (Mx on) → {:.4}° (off), ΣMx {:.3} N m, yaw rate {:.5} / {:.5} \
+         rad/s, speed {:.4} / {:.4} m/s; h′ {h:.4} m, K {stiffness:.1} N m/rad; shift {:.5}° \
+         vs balance {:.5}°: relative error {err:.2e}; drift {:.1e} / {:.1e} rad",
+        on.roll.to_degrees(),
+        off.roll.to_degrees(),
+        on.mx,
+        on.yaw_rate,
+        off.yaw_rate,
+        on.speed,
+        off.speed,
+        shift.to_degrees(),
+        want.to_degrees(),
+        on.drift,
+        off.drift
+    );
+    // Same turn in both runs, so the balance's other terms are the same.
+    for t in [&on, &off] {
+        assert!(
+            (t.yaw_rate / TURN_YAW_RATE - 1.0).abs() < TOL_HELD,
+            "yaw rate not held"
+        );
+        assert!(
+            (t.speed / TURN_SPEED - 1.0).abs() < TOL_HELD,
+            "speed not held"
+        );
+    }
+    assert!(
+        want.abs() > SIGNAL_TO_NOISE * on.drift.max(off.drift),
+        "shift lost in the drift"
+    );
+    assert!(
+        err < TOL_SHIFT,
+        "roll shift off by {err:.3e} of the balance's"
+    );
 }
