@@ -1,16 +1,19 @@
 //! The plants: the interface both models present to a run ([`Plant`]),
 //! the signals they report, and the adapters of the symbolic model
 //! ([`symbolic_plant`]) and the multibody machine ([`multibody_plant`]),
+//! the multibody machine's own cruising torque ([`multibody_cruise`]),
 //! and the inputs of one control tick ([`controls`]).
 //! May use `scenario` (the running start), `symbolic`, `multibody`.
 
 pub mod controls;
+pub mod multibody_cruise;
 pub mod multibody_plant;
 pub mod symbolic_plant;
 
 pub use crate::observation::{Observation, WheelSignals};
 use serde::{Deserialize, Serialize};
-use symbolic::{Inputs, State};
+pub use symbolic::Inputs;
+use symbolic::State;
 
 /// Why a plant could not advance: its status word, when, and why.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, thiserror::Error)]
@@ -59,8 +62,9 @@ pub trait Plant {
     }
 
     /// Total drive torque that holds straight running at `speed_mps` [m/s]
-    /// with the drive split `front_split` [-], if the plant knows it [N m].
-    fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {
+    /// with the drive split `front_split` [-], if the plant can find it
+    /// [N m] (a plant that cannot says why in its [`warnings`](Plant::warnings)).
+    fn cruise_drive_torque(&mut self, speed_mps: f64, front_split: f64) -> Option<f64> {
         let _ = (speed_mps, front_split);
         None
     }

@@ -2,11 +2,10 @@
 //! common signal struct, its failures onto run statuses.
 
 use crate::observation::{Observation, WheelSignals};
-use symbolic::trim::{self, TrimTarget};
-use symbolic::{Inputs, Model, Options};
 use vehicle::Vehicle;
 
-use crate::plant::{Plant, RunFailure};
+use crate::plant::multibody_cruise::cruise_torque;
+use crate::plant::{Inputs, Plant, RunFailure};
 use crate::scenario::manoeuvre::{Initial, Manoeuvre, road_of};
 
 /// The multibody's own signals in `timeseries.csv`, after the common columns:
@@ -51,18 +50,22 @@ pub enum MultibodyPlantError {
     },
 }
 
-/// A multibody machine driven by a run, with the drive torque a cruising
-/// rider holds at the start.
+/// A multibody machine driven by a run; it finds the drive torque a
+/// cruising rider holds at the start on a machine of its own
+/// ([`cruise_torque`]).
 pub struct MultibodyPlant {
     machine: multibody::Machine,
-    cruise_nm: Option<f64>,
+    vehicle: Vehicle,
+    config: multibody::Config,
+    /// Why the cruising torque could not be found, if it could not.
+    cruise_warning: Option<String>,
 }
 
 impl MultibodyPlant {
     /// Build the machine for `vehicle` under `config` at the manoeuvre's
-    /// running start. The cruising torque is the symbolic model's straight-
-    /// running trim of the same vehicle: the rider's knowledge, the same for
-    /// both models, so identical manoeuvres start from identical inputs.
+    /// running start. The cruising torque is the machine's own: its
+    /// straight-running equilibrium at the initial speed
+    /// ([`cruise_torque`]), found when a run asks for it.
     pub fn new(
         vehicle: &Vehicle,
         config: &multibody::Config,
@@ -79,16 +82,12 @@ impl MultibodyPlant {
         }
         let mut machine = multibody::Machine::new(vehicle, config)?;
         machine.set_straight_running(initial.speed_mps);
-        let model = Model::new(vehicle, Options::default());
-        let target = TrimTarget {
-            speed: initial.speed_mps,
-            yaw_rate: 0.0,
-            front_split: vehicle.drive.front_split,
-        };
-        let cruise_nm = trim::solve(&model, &target)
-            .ok()
-            .map(|t| t.inputs.tau_rear + t.inputs.tau_front);
-        Ok(Self { machine, cruise_nm })
+        Ok(Self {
+            machine,
+            vehicle: vehicle.clone(),
+            config: config.clone(),
+            cruise_warning: None,
+        })
     }
 
     /// [`MultibodyPlant::new`] on the road of the manoeuvre's `[road]`
@@ -153,7 +152,9 @@ impl Plant for MultibodyPlant {
     }
 
     fn warnings(&self) -> Vec<String> {
-        self.machine.split().warnings()
+        let mut w = self.machine.split().warnings();
+        w.extend(self.cruise_warning.clone());
+        w
     }
 
     fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {
@@ -197,8 +198,14 @@ impl Plant for MultibodyPlant {
         ]
     }
 
-    fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {
-        let _ = (speed_mps, front_split);
-        self.cruise_nm
+    fn cruise_drive_torque(&mut self, speed_mps: f64, front_split: f64) -> Option<f64> {
+        match cruise_torque(&self.vehicle, &self.config, speed_mps, front_split) {
+            Ok(c) => Some(c.torque_nm),
+            Err(e) => {
+                self.cruise_warning =
+                    Some(format!("the rider starts without a cruising torque: {e}"));
+                None
+            }
+        }
     }
 }

@@ -39,7 +39,7 @@ impl Plant for Simulator<'_> {
         Some(*self.state())
     }
 
-    fn cruise_drive_torque(&self, speed_mps: f64, front_split: f64) -> Option<f64> {
+    fn cruise_drive_torque(&mut self, speed_mps: f64, front_split: f64) -> Option<f64> {
         let target = TrimTarget {
             speed: speed_mps,
             yaw_rate: 0.0,
