@@ -129,8 +129,10 @@ where
 {
     let started = Instant::now();
     let mut controls = Controls::new(manoeuvre, vehicle_split);
-    if let Some(cruise) =
-        plant.cruise_drive_torque(manoeuvre.initial.speed_mps, controls.front_split())
+    // Asked only of a rider who will hold it: finding it may cost a run.
+    if controls.rider().cruises()
+        && let Some(cruise) =
+            plant.cruise_drive_torque(manoeuvre.initial.speed_mps, controls.front_split())
     {
         controls.start_cruising(cruise);
     }

@@ -210,12 +210,19 @@ impl Rider {
         }
     }
 
+    /// True when the rider has a speed loop that starts cruising (one that
+    /// [`Rider::preload_drive`] preloads).
+    pub fn cruises(&self) -> bool {
+        self.speed
+            .as_ref()
+            .is_some_and(|(spec, pi)| spec.start_cruising && pi.ki != 0.0)
+    }
+
     /// Preload the speed loop's integral so that it alone commands
     /// `torque_nm` [N m] (when the loop asks to start cruising).
     pub fn preload_drive(&mut self, torque_nm: f64) {
-        if let Some((spec, pi)) = &mut self.speed
-            && spec.start_cruising
-            && pi.ki != 0.0
+        if self.cruises()
+            && let Some((_, pi)) = &mut self.speed
         {
             pi.integral = torque_nm / pi.ki;
         }
