@@ -165,6 +165,22 @@ fn atomic_write_creates_and_replaces_without_leftovers() {
     assert_eq!(Scratch::entries(s.path()), vec!["a.txt".to_string()]);
 }
 
+/// Reference: the mode `File::create` gives a new file in the same
+/// directory (0o666 less the umask), which the hand-written writer had.
+/// Bug caught: outputs left at `tempfile`'s 0o600, readable by their owner only.
+#[cfg(unix)]
+#[test]
+fn atomic_write_gives_the_mode_of_a_created_file() {
+    use std::os::unix::fs::PermissionsExt as _;
+    let s = Scratch::new("atomic-mode");
+    let p = s.path().join("a.txt");
+    output::write_atomic(&p, b"one").unwrap();
+    let plain = s.path().join("plain.txt");
+    std::fs::File::create(&plain).unwrap();
+    let mode = |p: &std::path::Path| std::fs::metadata(p).unwrap().permissions().mode();
+    assert_eq!(mode(&p), mode(&plain));
+}
+
 #[test]
 fn failed_atomic_write_leaves_no_file() {
     let s = Scratch::new("atomic-fail");

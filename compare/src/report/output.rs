@@ -1,15 +1,14 @@
 //! Run outputs: the time-series CSV and JSON summaries, all written
-//! atomically (temporary file in the same directory, then rename), with a
-//! writability check before any work starts.
+//! atomically (temporary file in the same directory, then rename, by
+//! `tempfile`), with a writability check before any work starts.
 //!
 //! Numbers are printed with Rust's shortest round-trip formatting, so the
 //! same run gives byte-identical files.
 
 use std::fmt::Write as _;
-use std::fs::{self, File};
+use std::fs;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::observation::WheelSignals;
 use serde::Serialize;
@@ -199,8 +198,28 @@ pub fn timeseries_csv(samples: &[Sample], balances: Option<&[Option<Balance>]>) 
     out
 }
 
+/// Mode a new output file is created with, before the umask, as
+/// `File::create` does: `tempfile`'s own default (0o600) would leave every
+/// output readable by its owner only [-].
+#[cfg(unix)]
+const OUTPUT_FILE_MODE: u32 = 0o666;
+
+/// A `tempfile` builder for files named `prefix*` with the mode of
+/// [`OUTPUT_FILE_MODE`].
+fn temp_builder(prefix: &str) -> tempfile::Builder<'_, 'static> {
+    let mut b = tempfile::Builder::new();
+    b.prefix(prefix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt as _;
+        b.permissions(fs::Permissions::from_mode(OUTPUT_FILE_MODE));
+    }
+    b
+}
+
 /// Create `dir` if missing and check that files can be written in it, by
-/// creating and removing a probe file. Call before any simulation work.
+/// creating and removing a probe file (`tempfile`). Call before any
+/// simulation work.
 pub fn prepare_dir(dir: &Path) -> Result<(), OutputError> {
     let io = |action, source| OutputError::Io {
         path: dir.to_path_buf(),
@@ -208,28 +227,20 @@ pub fn prepare_dir(dir: &Path) -> Result<(), OutputError> {
         source,
     };
     fs::create_dir_all(dir).map_err(|e| io("create the output directory", e))?;
-    let probe = dir.join(format!(
-        "{PROBE_PREFIX}-{}-{}",
-        std::process::id(),
-        unique()
-    ));
-    let mut f = File::create_new(&probe).map_err(|e| io("write in the output directory", e))?;
-    let written = f.write_all(b"probe").and_then(|()| f.sync_all());
-    drop(f);
-    let removed = fs::remove_file(&probe);
+    let mut probe = temp_builder(&format!("{PROBE_PREFIX}-"))
+        .tempfile_in(dir)
+        .map_err(|e| io("write in the output directory", e))?;
+    let written = probe
+        .write_all(b"probe")
+        .and_then(|()| probe.as_file().sync_all());
+    let removed = probe.close();
     written.map_err(|e| io("write in the output directory", e))?;
     removed.map_err(|e| io("remove a probe file in the output directory", e))
 }
 
-/// A number unique within this process, for temporary file names.
-fn unique() -> u64 {
-    static NEXT: AtomicU64 = AtomicU64::new(0);
-    NEXT.fetch_add(1, Ordering::Relaxed)
-}
-
 /// Write `bytes` to `path` atomically: a temporary file in the same
-/// directory, flushed, then renamed over `path`. On failure the temporary
-/// file is removed and `path` is untouched.
+/// directory (`tempfile`, named `.NAME.tmp-*`), flushed, then renamed over
+/// `path`. On failure the temporary file is removed and `path` is untouched.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     let name = path.file_name().ok_or_else(|| OutputError::NotAFile {
         path: path.to_path_buf(),
@@ -238,30 +249,21 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}-{}",
-        name.to_string_lossy(),
-        std::process::id(),
-        unique()
-    ));
     let io = |action, source| OutputError::Io {
         path: path.to_path_buf(),
         action,
         source,
     };
-    let written = File::create_new(&tmp)
-        .map_err(|e| io("create a temporary file", e))
-        .and_then(|mut f| {
-            f.write_all(bytes)
-                .and_then(|()| f.sync_all())
-                .map_err(|e| io("write", e))
-        })
-        .and_then(|()| fs::rename(&tmp, path).map_err(|e| io("rename the temporary file onto", e)));
-    if written.is_err() {
-        // Best effort: the temporary file may not exist.
-        let _ = fs::remove_file(&tmp);
-    }
-    written
+    let mut tmp = temp_builder(&format!(".{}.tmp-", name.to_string_lossy()))
+        .tempfile_in(dir)
+        .map_err(|e| io("create a temporary file", e))?;
+    tmp.write_all(bytes)
+        .and_then(|()| tmp.as_file().sync_all())
+        .map_err(|e| io("write", e))?;
+    // Dropped on any error above or here, the temporary file is removed.
+    tmp.persist(path)
+        .map_err(|e| io("rename the temporary file onto", e.error))?;
+    Ok(())
 }
 
 /// Write `value` as pretty JSON (with a final newline) to `path`, atomically.
