@@ -73,7 +73,9 @@ pub enum CruiseError {
 /// The torque found and how it was found.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cruise {
-    /// Total drive torque that holds the speed [N m].
+    /// Total drive torque that holds the speed: the loop's integral action
+    /// at the end, its proportional part having vanished with the speed
+    /// error [N m].
     pub torque_nm: f64,
     /// Simulated time the loop needed [s].
     pub settled_after_s: f64,
