@@ -1,9 +1,10 @@
-//! The generated closed-form equations: the checked-in file is what the
+//! The generated closed-form equations: the checked-in files are what the
 //! generator writes today, and the generated right-hand side agrees with the
 //! dual-number (AD) reference at 1,000 random states.
 //!
-//! `AWD_REGENERATE=1 cargo test -p symbolic --test generated` rewrites
-//! `src/generated/thin.rs` after a change to the model code.
+//! `AWD_REGENERATE=1 cargo test -p symbolic --test generated` rewrites the
+//! folders `src/generated/thin/` and `thin_rhs/` after a change to the model
+//! code; every file they hold is shorter than 600 lines.
 
 mod common;
 
@@ -12,18 +13,20 @@ use symbolic::codegen::{self, fields};
 use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, state_derivative};
 use symbolic::{Evaluator, Inputs, Model, Options, TireShape};
 
-/// Path of the generated thin-disc file.
-const THIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin.rs");
-/// Command the file's header names.
+/// Folder of the generated thin-disc evaluation.
+const THIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin");
+/// Command the files' headers name.
 const REGENERATE: &str = "`AWD_REGENERATE=1 cargo test -p symbolic --test generated`";
-/// Path of the generated right-hand-side file.
-const THIN_RHS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin_rhs.rs");
-/// What the right-hand-side file holds.
+/// Folder of the generated right-hand side.
+const THIN_RHS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin_rhs");
+/// What the right-hand-side files hold.
 const THIN_RHS_WHAT: &str = "Thin-disc tires, no pitch constraint, default options: \
      dynamics::rhs_with_input_forces (q̈ by Cholesky, the contacts, M, v_A) at x = (q, q̇, Q_inputs).";
-/// What the file holds.
+/// What the evaluation files hold.
 const THIN_WHAT: &str = "Thin-disc tires, no pitch constraint: M(q), the Lagrangian terms, \
      T, V, p and the contact kinematics of dynamics::evaluate_ad.";
+/// Longest file the generator may write [lines].
+const MAX_FILE_LINES: usize = 600;
 /// Random states of the equality test.
 const STATES: usize = 1000;
 /// Relative agreement required of generated and AD (infinity norm) [-].
@@ -45,7 +48,7 @@ fn with(m: &Model, evaluation: Evaluator) -> Model {
 fn checked_in_files_are_what_the_generator_writes() {
     let m = model(Options::default());
     let (ev, rhs) = (codegen::record(&m), codegen::record_rhs(&m));
-    for (path, text) in [
+    for (dir, files) in [
         (
             THIN,
             codegen::emit(
@@ -60,14 +63,44 @@ fn checked_in_files_are_what_the_generator_writes() {
             codegen::emit(&rhs, "crate::dynamics::Rhs<f64>", THIN_RHS_WHAT, REGENERATE),
         ),
     ] {
+        let dir = std::path::Path::new(dir);
         if std::env::var_os("AWD_REGENERATE").is_some() {
-            std::fs::write(path, &text).expect("write the generated file");
+            if dir.is_dir() {
+                std::fs::remove_dir_all(dir).expect("remove the old folder");
+            }
+            std::fs::create_dir_all(dir).expect("create the folder");
+            for f in &files {
+                std::fs::write(dir.join(&f.name), &f.text).expect("write a generated file");
+            }
         }
-        let on_disk = std::fs::read_to_string(path).expect("read the generated file");
-        assert!(
-            on_disk == text,
-            "{path} differs from the generator's output; run {REGENERATE}"
+        let mut on_disk: Vec<String> = std::fs::read_dir(dir)
+            .expect("read the generated folder")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        on_disk.sort();
+        let mut written: Vec<String> = files.iter().map(|f| f.name.clone()).collect();
+        written.sort();
+        assert_eq!(
+            on_disk,
+            written,
+            "{} holds other files than the generator writes; run {REGENERATE}",
+            dir.display()
         );
+        for f in &files {
+            let path = dir.join(&f.name);
+            let text = std::fs::read_to_string(&path).expect("read a generated file");
+            assert!(
+                text == f.text,
+                "{} differs from the generator's output; run {REGENERATE}",
+                path.display()
+            );
+            let lines = text.lines().count();
+            assert!(
+                lines < MAX_FILE_LINES,
+                "{} has {lines} lines",
+                path.display()
+            );
+        }
     }
 }
 
