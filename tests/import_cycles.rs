@@ -16,31 +16,11 @@ const CRATES: [&str; 4] = ["vehicle", "symbolic", "multibody", "compare"];
 /// Files of the circles still open (issue 11). A circle all of whose files
 /// are listed is tolerated, not required: drop the entries once those
 /// circles are gone. (multibody's `machine` ↔ `observe` ↔ `chatter` and
-/// `modes` ↔ `modes::naming` are gone.)
-const KNOWN: &[&str] = &[
-    // The generated evaluation (issue 10): model.rs records its structure
-    // through codegen, which runs dynamics' AD passes, which dispatch to the
-    // generated files, which return dynamics' types (issue 11, open).
-    "symbolic/src/codegen/fields.rs",
-    "symbolic/src/codegen/mod.rs",
-    "symbolic/src/dynamics.rs",
-    "symbolic/src/energy.rs",
-    "symbolic/src/forces.rs",
-    "symbolic/src/generated/thin/mod.rs",
-    "symbolic/src/generated/thin/part1.rs",
-    "symbolic/src/generated/thin/part2.rs",
-    "symbolic/src/generated/thin/part3.rs",
-    "symbolic/src/generated/thin/part4.rs",
-    "symbolic/src/generated/thin_rhs/mod.rs",
-    "symbolic/src/generated/thin_rhs/part1.rs",
-    "symbolic/src/generated/thin_rhs/part2.rs",
-    "symbolic/src/generated/thin_rhs/part3.rs",
-    "symbolic/src/kinematics.rs",
-    "symbolic/src/lib.rs",
-    "symbolic/src/model.rs",
-    "symbolic/src/pitch.rs",
-    "symbolic/src/torus.rs",
-];
+/// `modes` ↔ `modes::naming` are gone, and so is symbolic's generated
+/// evaluation circle: the generated code names only the leaf `types`, the
+/// AD passes live in `ad`, which knows nothing of the generated code, and
+/// `dynamics` alone dispatches between them.)
+const KNOWN: &[&str] = &[];
 
 /// One module: its path below the crate root and its file.
 #[derive(Debug)]

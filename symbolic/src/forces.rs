@@ -1,7 +1,7 @@
 //! Tire contact, loads and the generalized forces Q (eqs. 2–6).
 
 use vehicle::Scalar;
-use vehicle::tire::{self, Slip, TireForces};
+use vehicle::tire::{self, Slip};
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::kinematics::{Pose, Rates, TireFrame, down, front_tire_frame, rear_tire_frame};
@@ -9,17 +9,7 @@ use crate::model::{ForceModel, LoadModel};
 use crate::vec3::{V3, add, dot, lift, scale};
 use crate::{Inputs, Model};
 
-/// One tire's contact state.
-#[derive(Debug, Clone, Copy)]
-pub struct Contact<S> {
-    pub frame: TireFrame<S>,
-    pub slip: Slip<S>,
-    /// Forward speed of the contact point along x_T [m/s].
-    pub vx: S,
-    /// Vertical load Z [N].
-    pub load: S,
-    pub forces: TireForces<S>,
-}
+pub use crate::types::Contact;
 
 impl<S: Scalar> Contact<S> {
     /// Force of the road on the tire (Σ1 components): X x_T + Y y_T − Z ẑ [N].

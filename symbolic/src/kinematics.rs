@@ -21,53 +21,12 @@ use vehicle::Scalar;
 use crate::Model;
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::model::FrontContact;
-use crate::vec3::{self, M3, V3, add, cross, dot, lift, mul, scale, sub};
+use crate::vec3::{self, add, cross, dot, lift, mul, scale, sub};
 use crate::{pitch, torus};
 
-pub use crate::torus::down;
+pub use crate::types::{Pose, Rates, TireFrame};
 
-/// Configuration-dependent geometry (components in Σ1, points from A) [m].
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Pose<S> {
-    /// cos ψ, sin ψ.
-    pub cos_psi: S,
-    pub sin_psi: S,
-    /// Orientation of Σ2 (rear frame) in Σ1: columns are X2, Y2, Z2.
-    pub r2: M3<S>,
-    /// Orientation of Σ3 (rear frame, axes along the steering axis).
-    pub r3: M3<S>,
-    /// Orientation of Σ4 (front frame).
-    pub r4: M3<S>,
-    /// Rear-frame mass centre Gr.
-    pub gr: V3<S>,
-    /// Foot H of the steering axis: A + a X3.
-    pub h: V3<S>,
-    /// Front-frame mass centre Gf.
-    pub gf: V3<S>,
-    /// Rear and front wheel centres.
-    pub cr: V3<S>,
-    pub cf: V3<S>,
-    /// Rear and front contact points P, S.
-    pub p: V3<S>,
-    pub s: V3<S>,
-    /// Aerodynamic centre of pressure (fixed in the rear frame).
-    pub cp: V3<S>,
-    /// Front spin axis Y4.
-    pub n_f: V3<S>,
-    /// Unit vector from the front wheel centre to S, in the wheel plane.
-    pub u_f: V3<S>,
-    /// |ẑ − (ẑ·Y4) Y4|, the normalizer of u_f.
-    pub w_f: S,
-    /// Rear tire cross-section centre O on the roll axis (fixed in Σ1) [m].
-    pub o_r: V3<S>,
-    /// Pitch axis Rx(φ) Y (the rear axle direction) [-].
-    pub pitch_axis: V3<S>,
-    /// Pitch μ [rad] and its partials ∂μ/∂φ, ∂μ/∂δ [-] (zero without the
-    /// front-contact constraint).
-    pub mu: S,
-    pub mu_phi: S,
-    pub mu_delta: S,
-}
+pub use crate::torus::down;
 
 /// Geometry of configuration q; only ψ, φ, δ enter (X, Y and the wheel
 /// spins are cyclic by construction). Torus tires and the pitch constraint
@@ -127,40 +86,6 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
         mu_phi,
         mu_delta,
     }
-}
-
-/// Velocity-level kinematics; linear in q̇ at a fixed pose.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Rates<S> {
-    /// Velocity of A [m/s].
-    pub v_a: V3<S>,
-    /// Angular velocity of the rear frame Σ2 (Σ1 components) [rad/s].
-    pub omega_r: V3<S>,
-    /// Angular velocity of the front frame Σ4 [rad/s].
-    pub omega_f: V3<S>,
-    /// ωr in Σ2 components (eq. 35) [rad/s].
-    pub omega_r_body: V3<S>,
-    /// ωf in Σ4 components (eq. 39) [rad/s].
-    pub omega_f_body: V3<S>,
-    /// Velocities of Gr (eq. 34) and Gf (eq. 38) [m/s].
-    pub v_gr: V3<S>,
-    pub v_gf: V3<S>,
-    /// Wheel spin rates θ̇r, θ̇f relative to their frames [rad/s].
-    pub spin_r: S,
-    pub spin_f: S,
-    /// Total angular velocities of the wheels (eq. 43) [rad/s].
-    pub omega_wr: V3<S>,
-    pub omega_wf: V3<S>,
-    /// Velocities of the tread material at P and S [m/s].
-    pub v_p_material: V3<S>,
-    pub v_s_material: V3<S>,
-    /// Velocities of the contact points P and S as geometric points [m/s].
-    pub v_p: V3<S>,
-    pub v_s: V3<S>,
-    /// Velocity of the centre of pressure [m/s].
-    pub v_cp: V3<S>,
-    /// Steer rate δ̇ [rad/s].
-    pub steer_rate: S,
 }
 
 /// Rates of the pose at generalized velocities q̇.
@@ -227,16 +152,6 @@ pub fn rates<S: Scalar>(m: &Model, pose: &Pose<S>, qd: &[S; N_DOF]) -> Rates<S> 
     }
 }
 
-/// Tire frame at a contact: heading x_T, lateral y_T (both in the road plane)
-/// and the camber φ* of the wheel plane (components in Σ1).
-#[derive(Debug, Clone, Copy)]
-pub struct TireFrame<S> {
-    pub x_t: V3<S>,
-    pub y_t: V3<S>,
-    /// Camber φ* [rad], positive leaning right.
-    pub camber: S,
-}
-
 /// Rear tire frame: heading X1, camber φ (exact for the thin disc).
 pub fn rear_tire_frame<S: Scalar>(q: &[S; N_DOF]) -> TireFrame<S> {
     TireFrame {
@@ -256,59 +171,5 @@ pub fn front_tire_frame<S: Scalar>(pose: &Pose<S>) -> TireFrame<S> {
         x_t,
         y_t,
         camber: dot(pose.n_f, z).asin(),
-    }
-}
-
-impl<S: Scalar> Rates<S> {
-    /// Apply `f` to every scalar (e.g. take real parts of dual numbers).
-    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> Rates<T> {
-        Rates {
-            v_a: self.v_a.map(&f),
-            omega_r: self.omega_r.map(&f),
-            omega_f: self.omega_f.map(&f),
-            omega_r_body: self.omega_r_body.map(&f),
-            omega_f_body: self.omega_f_body.map(&f),
-            v_gr: self.v_gr.map(&f),
-            v_gf: self.v_gf.map(&f),
-            spin_r: f(self.spin_r),
-            spin_f: f(self.spin_f),
-            omega_wr: self.omega_wr.map(&f),
-            omega_wf: self.omega_wf.map(&f),
-            v_p_material: self.v_p_material.map(&f),
-            v_s_material: self.v_s_material.map(&f),
-            v_p: self.v_p.map(&f),
-            v_s: self.v_s.map(&f),
-            v_cp: self.v_cp.map(&f),
-            steer_rate: f(self.steer_rate),
-        }
-    }
-}
-
-impl<S: Scalar> Pose<S> {
-    /// Apply `f` to every scalar.
-    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> Pose<T> {
-        Pose {
-            cos_psi: f(self.cos_psi),
-            sin_psi: f(self.sin_psi),
-            r2: self.r2.map(|row| row.map(&f)),
-            r3: self.r3.map(|row| row.map(&f)),
-            r4: self.r4.map(|row| row.map(&f)),
-            gr: self.gr.map(&f),
-            h: self.h.map(&f),
-            gf: self.gf.map(&f),
-            cr: self.cr.map(&f),
-            cf: self.cf.map(&f),
-            p: self.p.map(&f),
-            s: self.s.map(&f),
-            cp: self.cp.map(&f),
-            n_f: self.n_f.map(&f),
-            u_f: self.u_f.map(&f),
-            w_f: f(self.w_f),
-            o_r: self.o_r.map(&f),
-            pitch_axis: self.pitch_axis.map(&f),
-            mu: f(self.mu),
-            mu_phi: f(self.mu_phi),
-            mu_delta: f(self.mu_delta),
-        }
     }
 }

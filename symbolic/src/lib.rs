@@ -9,6 +9,7 @@
 //! [`Model`] is immutable (built from a [`vehicle::Vehicle`]); [`State`] and
 //! [`Inputs`] are plain data.
 
+pub mod ad;
 pub mod balance;
 pub mod codegen;
 pub mod coords;
@@ -24,6 +25,7 @@ pub mod pitch;
 pub mod sim;
 pub mod torus;
 pub mod trim;
+pub mod types;
 pub mod vec3;
 
 pub use coords::{Inputs, N_DOF, State};

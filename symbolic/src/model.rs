@@ -159,8 +159,9 @@ pub struct Model {
     /// Front wheel centre in Σ4 relative to the steering-axis foot H = A + a X3:
     /// (d along X4, z_c along Z4) [m].
     pub(crate) front_wheel_offset: (f64, f64),
-    /// Parameters of the generated evaluation, found on first use.
-    generated: GeneratedParams,
+    /// Parameters of the generated evaluation, found on first use (by
+    /// [`crate::dynamics`], which records the model through [`crate::codegen`]).
+    pub(crate) generated: GeneratedParams,
 }
 
 /// The generated code's parameters for a model, computed once (a recording
@@ -168,9 +169,9 @@ pub struct Model {
 /// generated code does not cover it. A cache: models compare equal
 /// whatever its state.
 #[derive(Debug, Clone, Default)]
-struct GeneratedParams {
-    evaluation: OnceLock<Option<Box<[f64; thin::N_PARAMS]>>>,
-    rhs: OnceLock<Option<Box<[f64; thin_rhs::N_PARAMS]>>>,
+pub(crate) struct GeneratedParams {
+    pub(crate) evaluation: OnceLock<Option<Box<[f64; thin::N_PARAMS]>>>,
+    pub(crate) rhs: OnceLock<Option<Box<[f64; thin_rhs::N_PARAMS]>>>,
 }
 
 impl PartialEq for GeneratedParams {
@@ -195,32 +196,6 @@ impl Model {
             front_wheel_offset: (d, z_c),
             generated: GeneratedParams::default(),
         }
-    }
-
-    /// Whether [`crate::dynamics::evaluate`] runs the generated code for
-    /// `f64` (the options ask for it and the code covers this model).
-    pub fn uses_generated_evaluation(&self) -> bool {
-        self.options.evaluation == Evaluator::Generated
-            && self.generated_params().is_some()
-            && self.generated_rhs_params().is_some()
-    }
-
-    /// Parameters of the generated evaluation, `None` if it does not cover
-    /// this model (recorded on the first call).
-    pub(crate) fn generated_params(&self) -> Option<&[f64; thin::N_PARAMS]> {
-        self.generated
-            .evaluation
-            .get_or_init(|| crate::codegen::params(self))
-            .as_deref()
-    }
-
-    /// Parameters of the generated right-hand side, `None` if it does not
-    /// cover this model (recorded on the first call).
-    pub(crate) fn generated_rhs_params(&self) -> Option<&[f64; thin_rhs::N_PARAMS]> {
-        self.generated
-            .rhs
-            .get_or_init(|| crate::codegen::rhs_params(self))
-            .as_deref()
     }
 
     /// The vehicle the model was built from.

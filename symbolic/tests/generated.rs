@@ -51,16 +51,11 @@ fn checked_in_files_are_what_the_generator_writes() {
     for (dir, files) in [
         (
             THIN,
-            codegen::emit(
-                &ev,
-                "crate::dynamics::Evaluation<f64>",
-                THIN_WHAT,
-                REGENERATE,
-            ),
+            codegen::emit(&ev, "crate::types::Evaluation<f64>", THIN_WHAT, REGENERATE),
         ),
         (
             THIN_RHS,
-            codegen::emit(&rhs, "crate::dynamics::Rhs<f64>", THIN_RHS_WHAT, REGENERATE),
+            codegen::emit(&rhs, "crate::types::Rhs<f64>", THIN_RHS_WHAT, REGENERATE),
         ),
     ] {
         let dir = std::path::Path::new(dir);

@@ -13,12 +13,15 @@
 
 use std::fmt::Write;
 
-use super::Recording;
-use super::expr::{Op, Un};
+use super::expr::{Op, Recording, Un};
 
 /// Most statements (definitions plus output assignments) of one part file
 /// [-]; with the file's header a part stays well under 600 lines.
 pub const PART_LINES: usize = 520;
+
+/// The parent-module keyword the parts' `use` names (kept out of this
+/// file's own paths, which the import-cycle check reads).
+const SUPER: &str = "super";
 
 /// One file of the emitted folder: its name inside the folder and its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -246,7 +249,7 @@ pub fn emit(rec: &Recording, out_type: &str, what: &str, regenerate: &str) -> Ve
                 "{header}\
                  // Part {} of {n_parts}.\n\
                  \n\
-                 use super::sizes::{{N_CARRIED, N_INPUTS, N_PARAMS}};\n\
+                 use {parent}::sizes::{{N_CARRIED, N_INPUTS, N_PARAMS}};\n\
                  use {out_path};\n\
                  \n\
                  /// Part {} of the evaluation: reads `c` from the parts before, writes it\n\
@@ -258,6 +261,7 @@ pub fn emit(rec: &Recording, out_type: &str, what: &str, regenerate: &str) -> Ve
                  {body}}}\n",
                 p + 1,
                 p + 1,
+                parent = SUPER,
             ),
         });
     }

@@ -221,6 +221,22 @@ impl Tape {
     }
 }
 
+/// One recording: the tape and, for every scalar of the evaluation, its
+/// place name and node.
+#[derive(Debug, Clone)]
+pub struct Recording {
+    pub tape: Tape,
+    pub outputs: Vec<(String, u32)>,
+}
+
+impl Recording {
+    /// Structure hash of the tape and its outputs.
+    pub fn signature(&self) -> u64 {
+        let ids: Vec<u32> = self.outputs.iter().map(|o| o.1).collect();
+        self.tape.signature(&ids)
+    }
+}
+
 /// 64-bit FNV-1a (stable across platforms and compiler versions).
 struct Fnv(u64);
 

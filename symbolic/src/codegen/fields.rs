@@ -6,9 +6,7 @@
 use vehicle::tire::{Slip, TireForces};
 
 use crate::coords::N_DOF;
-use crate::dynamics::{Evaluation, Rhs};
-use crate::forces::Contact;
-use crate::kinematics::{Pose, Rates, TireFrame};
+use crate::types::{Contact, Evaluation, Pose, Rates, Rhs, TireFrame};
 
 /// Visit every scalar of `ev` with its place name relative to `ev`.
 pub fn visit<S: Copy>(ev: &Evaluation<S>, f: &mut dyn FnMut(String, S)) {

@@ -1,5 +1,5 @@
 //! Closed-form equations of motion, generated: the scalar-generic
-//! [`crate::dynamics::evaluate_ad`] (T, V, their dual-number derivatives, M,
+//! [`crate::ad::evaluate_ad`] (T, V, their dual-number derivatives, M,
 //! the Lagrangian terms and the contact kinematics) is run once with the
 //! expression scalar [`expr::Expr`], which records it as a hash-consed
 //! graph (common subexpressions merged as they appear), and the graph is
@@ -28,28 +28,13 @@ pub mod expr;
 pub mod fields;
 pub mod scalar;
 
+use crate::ad::{evaluate_ad, rhs_from_evaluation};
 use crate::coords::N_DOF;
-use crate::dynamics::{evaluate_ad, rhs_with_input_forces};
 use crate::generated::{thin, thin_rhs};
 use crate::model::{FrontContact, Model, TireShape};
 pub use emit::{File, emit};
-use expr::{Expr, Tape};
-
-/// One recording: the tape and, for every scalar of the evaluation, its
-/// place name and node.
-#[derive(Debug, Clone)]
-pub struct Recording {
-    pub tape: Tape,
-    pub outputs: Vec<(String, u32)>,
-}
-
-impl Recording {
-    /// Structure hash of the tape and its outputs.
-    pub fn signature(&self) -> u64 {
-        let ids: Vec<u32> = self.outputs.iter().map(|o| o.1).collect();
-        self.tape.signature(&ids)
-    }
-}
+use expr::Expr;
+pub use expr::Recording;
 
 /// Record the evaluation of model `m` with the inputs q (ids 0..7) and q̇
 /// (ids 7..14). The recording point q = q̇ = 0 only sets the values the
@@ -67,13 +52,15 @@ pub fn record(m: &Model) -> Recording {
     }
 }
 
-/// Record the right-hand side [`rhs_with_input_forces`] of model `m`
+/// Record the right-hand side [`crate::dynamics::rhs_with_input_forces`]
+/// of model `m`
 /// (evaluation, tire and drag forces, Cholesky solve) with the inputs q,
 /// q̇ and the inputs' generalized forces (ids 0..7, 7..14, 14..21).
 pub fn record_rhs(m: &Model) -> Recording {
     expr::reset();
     let x = inputs::<{ 3 * N_DOF }>();
-    let r = rhs_with_input_forces(m, &part(&x, 0), &part(&x, 1), &part(&x, 2));
+    let (q, qd, qi) = (part(&x, 0), part(&x, 1), part(&x, 2));
+    let r = rhs_from_evaluation(m, &q, &evaluate_ad(m, &q, &qd), &qi);
     let mut outputs = Vec::new();
     fields::visit_rhs(&r, &mut |name, e: Expr| outputs.push((name, e.id)));
     Recording {

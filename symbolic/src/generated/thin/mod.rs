@@ -9,7 +9,7 @@ mod part3;
 mod part4;
 pub mod sizes;
 
-use crate::dynamics::Evaluation;
+use crate::types::Evaluation;
 pub use sizes::{N_CARRIED, N_INPUTS, N_PARAMS, SIGNATURE};
 
 /// Every output at the inputs `x` with parameters `k`.

@@ -4,7 +4,7 @@
 // Part 4 of 4.
 
 use super::sizes::{N_CARRIED, N_INPUTS, N_PARAMS};
-use crate::dynamics::Evaluation;
+use crate::types::Evaluation;
 
 /// Part 4 of the evaluation: reads `c` from the parts before, writes it
 /// for the parts after.

@@ -8,7 +8,7 @@ mod part2;
 mod part3;
 pub mod sizes;
 
-use crate::dynamics::Rhs;
+use crate::types::Rhs;
 pub use sizes::{N_CARRIED, N_INPUTS, N_PARAMS, SIGNATURE};
 
 /// Every output at the inputs `x` with parameters `k`.

@@ -4,7 +4,7 @@
 // Part 2 of 3.
 
 use super::sizes::{N_CARRIED, N_INPUTS, N_PARAMS};
-use crate::dynamics::Rhs;
+use crate::types::Rhs;
 
 /// Part 2 of the evaluation: reads `c` from the parts before, writes it
 /// for the parts after.

@@ -1,0 +1,198 @@
+//! The plain data one evaluation of the model produces: the pose and rates
+//! of the kinematics, the tire frames and contacts, the evaluation (M, the
+//! Lagrangian terms, the energies) and the simulator's right-hand side.
+//!
+//! A leaf: it names no module of the crate but the 3-vector algebra and the
+//! coordinates' count, so the generated code ([`crate::generated`]), which
+//! fills these structs, depends on nothing that runs it.
+
+use vehicle::Scalar;
+use vehicle::tire::{Slip, TireForces};
+
+use crate::coords::N_DOF;
+use crate::vec3::{M3, V3};
+
+/// Configuration-dependent geometry (components in Σ1, points from A) [m].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Pose<S> {
+    /// cos ψ, sin ψ.
+    pub cos_psi: S,
+    pub sin_psi: S,
+    /// Orientation of Σ2 (rear frame) in Σ1: columns are X2, Y2, Z2.
+    pub r2: M3<S>,
+    /// Orientation of Σ3 (rear frame, axes along the steering axis).
+    pub r3: M3<S>,
+    /// Orientation of Σ4 (front frame).
+    pub r4: M3<S>,
+    /// Rear-frame mass centre Gr.
+    pub gr: V3<S>,
+    /// Foot H of the steering axis: A + a X3.
+    pub h: V3<S>,
+    /// Front-frame mass centre Gf.
+    pub gf: V3<S>,
+    /// Rear and front wheel centres.
+    pub cr: V3<S>,
+    pub cf: V3<S>,
+    /// Rear and front contact points P, S.
+    pub p: V3<S>,
+    pub s: V3<S>,
+    /// Aerodynamic centre of pressure (fixed in the rear frame).
+    pub cp: V3<S>,
+    /// Front spin axis Y4.
+    pub n_f: V3<S>,
+    /// Unit vector from the front wheel centre to S, in the wheel plane.
+    pub u_f: V3<S>,
+    /// |ẑ − (ẑ·Y4) Y4|, the normalizer of u_f.
+    pub w_f: S,
+    /// Rear tire cross-section centre O on the roll axis (fixed in Σ1) [m].
+    pub o_r: V3<S>,
+    /// Pitch axis Rx(φ) Y (the rear axle direction) [-].
+    pub pitch_axis: V3<S>,
+    /// Pitch μ [rad] and its partials ∂μ/∂φ, ∂μ/∂δ [-] (zero without the
+    /// front-contact constraint).
+    pub mu: S,
+    pub mu_phi: S,
+    pub mu_delta: S,
+}
+
+/// Velocity-level kinematics; linear in q̇ at a fixed pose.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Rates<S> {
+    /// Velocity of A [m/s].
+    pub v_a: V3<S>,
+    /// Angular velocity of the rear frame Σ2 (Σ1 components) [rad/s].
+    pub omega_r: V3<S>,
+    /// Angular velocity of the front frame Σ4 [rad/s].
+    pub omega_f: V3<S>,
+    /// ωr in Σ2 components (eq. 35) [rad/s].
+    pub omega_r_body: V3<S>,
+    /// ωf in Σ4 components (eq. 39) [rad/s].
+    pub omega_f_body: V3<S>,
+    /// Velocities of Gr (eq. 34) and Gf (eq. 38) [m/s].
+    pub v_gr: V3<S>,
+    pub v_gf: V3<S>,
+    /// Wheel spin rates θ̇r, θ̇f relative to their frames [rad/s].
+    pub spin_r: S,
+    pub spin_f: S,
+    /// Total angular velocities of the wheels (eq. 43) [rad/s].
+    pub omega_wr: V3<S>,
+    pub omega_wf: V3<S>,
+    /// Velocities of the tread material at P and S [m/s].
+    pub v_p_material: V3<S>,
+    pub v_s_material: V3<S>,
+    /// Velocities of the contact points P and S as geometric points [m/s].
+    pub v_p: V3<S>,
+    pub v_s: V3<S>,
+    /// Velocity of the centre of pressure [m/s].
+    pub v_cp: V3<S>,
+    /// Steer rate δ̇ [rad/s].
+    pub steer_rate: S,
+}
+
+/// Tire frame at a contact: heading x_T, lateral y_T (both in the road plane)
+/// and the camber φ* of the wheel plane (components in Σ1).
+#[derive(Debug, Clone, Copy)]
+pub struct TireFrame<S> {
+    pub x_t: V3<S>,
+    pub y_t: V3<S>,
+    /// Camber φ* [rad], positive leaning right.
+    pub camber: S,
+}
+
+/// One tire's contact state.
+#[derive(Debug, Clone, Copy)]
+pub struct Contact<S> {
+    pub frame: TireFrame<S>,
+    pub slip: Slip<S>,
+    /// Forward speed of the contact point along x_T [m/s].
+    pub vx: S,
+    /// Vertical load Z [N].
+    pub load: S,
+    pub forces: TireForces<S>,
+}
+
+/// Everything one evaluation of the dynamics computes.
+#[derive(Debug, Clone, Default)]
+pub struct Evaluation<S> {
+    pub pose: Pose<S>,
+    /// Rates at the actual q̇.
+    pub rates: Rates<S>,
+    /// Rates at unit q̇ = ej: the partial velocities.
+    pub unit: [Rates<S>; N_DOF],
+    /// Mass matrix M(q) = ∂²T/∂q̇² [kg, kg m, kg m²].
+    pub mass: [[S; N_DOF]; N_DOF],
+    /// Lagrangian terms f = ∂T/∂q − ∂V/∂q − (∂p/∂q) q̇ (generalized forces units).
+    pub lagrange: [S; N_DOF],
+    /// Kinetic and potential energy [J].
+    pub kinetic: S,
+    pub potential: S,
+    /// Generalized momentum p = M q̇.
+    pub momentum: [S; N_DOF],
+}
+
+/// What the simulator's right-hand side needs at (q, q̇) under u.
+#[derive(Debug, Clone, Copy)]
+pub struct Rhs<S> {
+    /// Accelerations q̈.
+    pub qdd: [S; N_DOF],
+    /// The contacts used.
+    pub contacts: [Contact<S>; 2],
+    /// Mass matrix M(q).
+    pub mass: [[S; N_DOF]; N_DOF],
+    /// Velocity of A [m/s].
+    pub v_a: [S; 3],
+}
+
+impl<S: Scalar> Rates<S> {
+    /// Apply `f` to every scalar (e.g. take real parts of dual numbers).
+    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> Rates<T> {
+        Rates {
+            v_a: self.v_a.map(&f),
+            omega_r: self.omega_r.map(&f),
+            omega_f: self.omega_f.map(&f),
+            omega_r_body: self.omega_r_body.map(&f),
+            omega_f_body: self.omega_f_body.map(&f),
+            v_gr: self.v_gr.map(&f),
+            v_gf: self.v_gf.map(&f),
+            spin_r: f(self.spin_r),
+            spin_f: f(self.spin_f),
+            omega_wr: self.omega_wr.map(&f),
+            omega_wf: self.omega_wf.map(&f),
+            v_p_material: self.v_p_material.map(&f),
+            v_s_material: self.v_s_material.map(&f),
+            v_p: self.v_p.map(&f),
+            v_s: self.v_s.map(&f),
+            v_cp: self.v_cp.map(&f),
+            steer_rate: f(self.steer_rate),
+        }
+    }
+}
+
+impl<S: Scalar> Pose<S> {
+    /// Apply `f` to every scalar.
+    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> Pose<T> {
+        Pose {
+            cos_psi: f(self.cos_psi),
+            sin_psi: f(self.sin_psi),
+            r2: self.r2.map(|row| row.map(&f)),
+            r3: self.r3.map(|row| row.map(&f)),
+            r4: self.r4.map(|row| row.map(&f)),
+            gr: self.gr.map(&f),
+            h: self.h.map(&f),
+            gf: self.gf.map(&f),
+            cr: self.cr.map(&f),
+            cf: self.cf.map(&f),
+            p: self.p.map(&f),
+            s: self.s.map(&f),
+            cp: self.cp.map(&f),
+            n_f: self.n_f.map(&f),
+            u_f: self.u_f.map(&f),
+            w_f: f(self.w_f),
+            o_r: self.o_r.map(&f),
+            pitch_axis: self.pitch_axis.map(&f),
+            mu: f(self.mu),
+            mu_phi: f(self.mu_phi),
+            mu_delta: f(self.mu_delta),
+        }
+    }
+}
