@@ -2,7 +2,8 @@
 //! of the paper's steady turn (Sec. VII) with the inputs updated at 100 Hz
 //! and 1 kHz by a proportional rider (so they change at every update, as the
 //! PI rider's do), on one core, for the continuous zero-order hold and the
-//! former restart-each-interval path; and the same 30 s as one interval.
+//! former restart-each-interval path (AD) or the opt-in Adams–Bashforth
+//! path (generated); and the same 30 s as one interval.
 //! Real-time factor = 30 s / (time per run). Each with the generated
 //! closed-form evaluation (the default) and the AD reference
 //! ([`Evaluator`]).
@@ -85,6 +86,8 @@ fn benches(c: &mut Criterion) {
         let mut variants = vec![("continuous", Stepping::Continuous)];
         if evaluation == Evaluator::Ad {
             variants.push(("restart", Stepping::RestartEachInterval));
+        } else {
+            variants.push(("adams", Stepping::AdamsBashforth));
         }
         for (name, stepping) in variants {
             let config = SimConfig {

@@ -21,6 +21,7 @@ pub mod integrate;
 pub mod kinematics;
 pub mod linearize;
 pub mod model;
+pub mod multistep;
 pub mod pitch;
 pub mod sim;
 pub mod torus;

@@ -24,6 +24,16 @@
 //! RK4 aligned to the tick (3 new evaluations with the carried derivative)
 //! would still be ≈ 110× at 1 kHz (estimate, not measured) and gives up the
 //! error control. Criterion: `cargo bench -p symbolic --bench rhs`.
+//!
+//! Measured (30 s steady turn, 1 kHz proportional rider, generated RHS,
+//! load ≈ 1.5 on the 2-core machine): `Continuous` spends 180,001
+//! evaluations on 30,000 ticks (6 per millisecond), 208 ms per run (144×
+//! real time); [`Stepping::AdamsBashforth`] (opt-in) spends 30,016 (one per
+//! tick), 54 ms (555×), but its 30 s trajectory is 6.6e4 integrator
+//! tolerances from a 10⁴ times tighter reference where the default's is 0.07
+//! (test `integration_speed`): each tick's input change kinks the trajectory
+//! and the fixed-step extrapolation cannot follow the fast wheel-slip mode
+//! through it. Neither meets 1,000× at 1 kHz with the default accuracy.
 
 use serde::{Deserialize, Serialize};
 
@@ -31,6 +41,7 @@ use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::dynamics;
 use crate::forces::{self, Contact};
 use crate::integrate::{self, Carry, Integrator, StepBudget, StepError};
+use crate::multistep::History;
 use crate::{Inputs, Model, State};
 
 /// How a run integrates and when it gives up.
@@ -58,6 +69,11 @@ pub enum Stepping {
     /// Evaluate the derivative and the observation afresh at every interval
     /// (the path before the continuous one; same step-size carry-over).
     RestartEachInterval,
+    /// Opt-in: an interval of at most [`crate::multistep::MAX_INTERVAL_S`] is
+    /// one fixed Adams–Bashforth step (order [`crate::multistep::ORDER`], one
+    /// right-hand side per interval, no error control) once as many equal
+    /// intervals have passed; otherwise as `Continuous` ([`crate::multistep`]).
+    AdamsBashforth,
 }
 
 /// Which limit of the integrator's budget a run hit.
@@ -198,6 +214,8 @@ pub struct Simulator<'m> {
     observed: Option<Observation>,
     /// M(q) of the current state, when known [kg, kg m, kg m²].
     mass: Option<[[f64; N_DOF]; N_DOF]>,
+    /// Past derivatives for [`Stepping::AdamsBashforth`].
+    history: History,
 }
 
 /// What one right-hand-side evaluation leaves behind for the observation.
@@ -232,6 +250,7 @@ impl<'m> Simulator<'m> {
             carry: Carry::default(),
             observed: None,
             mass: None,
+            history: History::default(),
         }
     }
     /// The model being integrated.
@@ -282,7 +301,8 @@ impl<'m> Simulator<'m> {
     pub fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), Failure> {
         let model = self.model;
         let config = self.config;
-        let continuous = config.stepping == Stepping::Continuous;
+        let continuous = config.stepping != Stepping::RestartEachInterval;
+        let multistep = config.stepping == Stepping::AdamsBashforth;
         let mut carry = self.carry;
         carry.derivative = if continuous {
             self.carried_derivative(inputs)
@@ -306,15 +326,27 @@ impl<'m> Simulator<'m> {
             std::array::from_fn(|i| if i < N_DOF { qd[i] } else { qdd[i - N_DOF] })
         };
         let x0 = flatten(&self.state);
-        let result = integrate::advance(
-            &config.integrator,
-            &config.budget,
-            &mut f,
-            &x0,
-            self.t,
-            dt,
-            &mut carry,
-        );
+        let fixed = multistep
+            .then(|| self.history.step(&x0, inputs, dt))
+            .flatten();
+        let result = match fixed {
+            Some(x1) => {
+                let d = f(&x1);
+                carry.steps += 1;
+                carry.evaluations += 1;
+                carry.derivative = Some(d);
+                Ok(x1)
+            }
+            None => integrate::advance(
+                &config.integrator,
+                &config.budget,
+                &mut f,
+                &x0,
+                self.t,
+                dt,
+                &mut carry,
+            ),
+        };
         // The work is counted even when the interval fails.
         self.carry.steps = carry.steps;
         self.carry.evaluations = carry.evaluations;
@@ -371,6 +403,10 @@ impl<'m> Simulator<'m> {
         self.inputs = *inputs;
         self.observed = observed;
         self.mass = at_end.map(|l| l.mass);
+        match (multistep, self.mass, self.carry.derivative) {
+            (true, Some(mass), Some(d)) => self.history.push(&d, &mass, inputs, dt),
+            _ => self.history.clear(),
+        }
         Ok(())
     }
     /// Signals of the current state under the last inputs.

@@ -7,6 +7,7 @@ mod common;
 use common::vehicle;
 use symbolic::coords::{DELTA, PHI};
 use symbolic::integrate::{DEFAULT_MIN_STEP_S, Integrator};
+use symbolic::multistep;
 use symbolic::sim::{Failure, SimConfig, Simulator, StepLimit, Stepping, observe};
 use symbolic::trim::{TrimTarget, solve};
 use symbolic::{Inputs, Model, Options, State};
@@ -15,6 +16,12 @@ use symbolic::{Inputs, Model, Options, State};
 const CONTROL_PERIOD_S: f64 = 1e-3;
 /// Closed-loop run length [s].
 const RUN_S: f64 = 3.0;
+/// Length of the steady turn of the fixed-step comparison [s] (the bench's).
+const LONG_RUN_S: f64 = 30.0;
+/// Largest error of the opt-in Adams–Bashforth stepping against the tight
+/// reference over the 30 s turn, in integrator tolerances [-] (measured
+/// 6.6e4; the default's is below 1).
+const ADAMS_ERROR_BOUND: f64 = 1e5;
 /// Yaw-rate loop gain of the test's feedback [N m per rad/s] (the paper's P2).
 const YAW_RATE_GAIN: f64 = 50.0;
 /// Speed loop gain of the test's feedback [N m per m/s] (the paper's P1).
@@ -42,6 +49,10 @@ fn flat(s: &State) -> [f64; 14] {
 /// `check_observation`, every observation the simulator hands out is compared
 /// bit for bit with a fresh evaluation at that state under those inputs.
 fn closed_loop(m: &Model, config: SimConfig, check_observation: bool) -> Trace {
+    closed_loop_for(m, config, check_observation, RUN_S)
+}
+
+fn closed_loop_for(m: &Model, config: SimConfig, check_observation: bool, run_s: f64) -> Trace {
     let target = TrimTarget {
         speed: 15.0,
         yaw_rate: 0.075,
@@ -49,7 +60,7 @@ fn closed_loop(m: &Model, config: SimConfig, check_observation: bool) -> Trace {
     };
     let trim = solve(m, &target).expect("the paper's turn trims");
     let mut sim = Simulator::new(m, trim.state, config);
-    let ticks = (RUN_S / CONTROL_PERIOD_S).round() as usize;
+    let ticks = (run_s / CONTROL_PERIOD_S).round() as usize;
     let mut states = vec![*sim.state()];
     for k in 0..ticks {
         let obs = sim.observe();
@@ -203,4 +214,57 @@ fn absurdly_stiff_tires_end_in_step_failure_not_a_crawl() {
             other => panic!("{name} = 1e30: expected a step failure, got {other:?}"),
         }
     }
+}
+
+/// Reference: the default path at a 10⁴ times tighter tolerance over the
+/// bench's 30 s turn at 1 kHz. The default stepping stays within the
+/// integrator tolerance of it (measured 0.07 tolerances). The opt-in
+/// Adams–Bashforth stepping (one right-hand side per tick) does *not*: it
+/// is held to [`ADAMS_ERROR_BOUND`] (measured 6.6e4 tolerances, about 1e-4
+/// in the rates after 30 s; the tick's input change puts a kink in the
+/// trajectory the extrapolation cannot follow), which is why it is not the
+/// default. It must hand out the observation a fresh evaluation gives and
+/// spend about one evaluation per tick.
+/// Catches: the default's error control loosened; a history not corrected
+/// for the new inputs or wrong weights (errors of order one in the rates).
+#[test]
+fn thirty_second_turn_against_a_tight_reference_default_and_adams_bashforth() {
+    let m = Model::new(&vehicle(), Options::default());
+    let (rtol, atol) = match Integrator::default() {
+        Integrator::DormandPrince { rtol, atol, .. } => (rtol, atol),
+        Integrator::Rk4 { .. } => unreachable!("the default is adaptive"),
+    };
+    let adams_config = SimConfig {
+        stepping: Stepping::AdamsBashforth,
+        ..SimConfig::default()
+    };
+    let adams = closed_loop_for(&m, adams_config, true, LONG_RUN_S);
+    let default = closed_loop_for(&m, SimConfig::default(), false, LONG_RUN_S);
+    let tight_config = SimConfig {
+        integrator: Integrator::DormandPrince {
+            rtol: rtol * 1e-4,
+            atol: atol * 1e-4,
+            max_step_s: 0.01,
+        },
+        ..SimConfig::default()
+    };
+    let tight = closed_loop_for(&m, tight_config, false, LONG_RUN_S);
+    let err_adams = worst(&adams, &tight, rtol, atol);
+    let err_default = worst(&default, &tight, rtol, atol);
+    let ticks = adams.states.len() as u64 - 1;
+    eprintln!(
+        "vs tight over {LONG_RUN_S} s: adams {err_adams:.3e}, default {err_default:.3e} \
+         tolerances; evaluations adams {} default {} over {ticks} ticks",
+        adams.evaluations, default.evaluations
+    );
+    assert!(err_default <= 1.0, "default error {err_default} tolerances");
+    assert!(
+        err_adams <= ADAMS_ERROR_BOUND,
+        "adams error {err_adams} tolerances"
+    );
+    assert!(
+        adams.evaluations <= ticks + 10 * multistep::ORDER as u64,
+        "{} evaluations over {ticks} ticks",
+        adams.evaluations
+    );
 }
