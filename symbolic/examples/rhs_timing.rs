@@ -12,7 +12,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use symbolic::dynamics::state_derivative;
-use symbolic::sim::{SimConfig, Simulator};
+use symbolic::sim::{SimConfig, Simulator, Stepping};
 use symbolic::trim::{Trim, TrimTarget, solve};
 use symbolic::{Evaluator, Inputs, Model, Options};
 use vehicle::Vehicle;
@@ -49,8 +49,18 @@ fn time(mut f: impl FnMut()) -> (f64, f64) {
 }
 
 /// One closed-loop run; the right-hand sides it evaluated.
-fn closed_loop(m: &Model, trim: &Trim, target: &TrimTarget, period_s: f64) -> u64 {
-    let mut sim = Simulator::new(m, trim.state, SimConfig::default());
+fn closed_loop(
+    m: &Model,
+    trim: &Trim,
+    target: &TrimTarget,
+    period_s: f64,
+    stepping: Stepping,
+) -> u64 {
+    let config = SimConfig {
+        stepping,
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(m, trim.state, config);
     for _ in 0..(RUN_S / period_s).round() as usize {
         let obs = sim.observe();
         let u = Inputs {
@@ -108,16 +118,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             w / n * 1e6,
             c / n * 1e6
         );
-        for (rate, period) in [("100 Hz", 1e-2), ("1 kHz", 1e-3)] {
-            let mut evaluations = 0;
-            let (w, c) = time(|| evaluations = closed_loop(&m, &trim, &target, period));
-            println!(
-                "| {name} | 30 s turn, inputs at {rate} | {:.1} ms | {:.1} ms | {:.0}× | {:.1} |",
-                w * 1e3,
-                c * 1e3,
-                RUN_S / c,
-                evaluations as f64 * period / RUN_S
-            );
+        let mut steppings = vec![("", Stepping::Continuous)];
+        if evaluation == Evaluator::Generated {
+            steppings.push((", Adams–Bashforth (opt-in)", Stepping::AdamsBashforth));
+        }
+        for (label, stepping) in steppings {
+            for (rate, period) in [("100 Hz", 1e-2), ("1 kHz", 1e-3)] {
+                let mut evaluations = 0;
+                let (w, c) =
+                    time(|| evaluations = closed_loop(&m, &trim, &target, period, stepping));
+                println!(
+                    "| {name} | 30 s turn, inputs at {rate}{label} | {:.1} ms | {:.1} ms | {:.0}× | {:.1} |",
+                    w * 1e3,
+                    c * 1e3,
+                    RUN_S / c,
+                    evaluations as f64 * period / RUN_S
+                );
+            }
         }
     }
     Ok(())

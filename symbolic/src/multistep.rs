@@ -90,6 +90,9 @@ impl History {
             self.entries.clear();
             self.h = dt;
         }
+        if dt > MAX_INTERVAL_S {
+            return;
+        }
         let cols: [[f64; N_DOF]; 3] = std::array::from_fn(|k| {
             let mut e = [0.0; N_DOF];
             e[INPUT_DOFS[k]] = 1.0;
