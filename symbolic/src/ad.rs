@@ -153,6 +153,6 @@ pub fn rhs_from_evaluation<S: Scalar>(
         qdd: solve_spd(&ev.mass, &f),
         contacts,
         mass: ev.mass,
-        v_a: ev.rates.v_a,
+        v_a: ev.rates.v_a.into(),
     }
 }

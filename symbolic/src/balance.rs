@@ -13,6 +13,7 @@
 //! motion the coordinates allow); it is solved from the vertical force and
 //! pitch moment and removed from the roll, yaw and in-plane components.
 
+use nalgebra::{Matrix3, Vector3};
 use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
 
@@ -22,7 +23,6 @@ use crate::energy::kinetic;
 use crate::forces::drag;
 use crate::kinematics::{Rates, down, pose, rates};
 use crate::model::FrontContact;
-use crate::vec3::{V3, add, cross, dot, lift, mul, re, scale, sub, zero};
 use crate::{Inputs, Model, State};
 
 /// Residual norms of the balances.
@@ -64,10 +64,10 @@ pub struct BalanceDetail {
 
 /// Inertial acceleration (Σ1 components) from the time derivative of Σ1
 /// components: a = d/dt(v) + ω1 ∧ v.
-fn inertial(v: V3<Dual64>, yaw_rate: f64) -> V3<f64> {
-    let val = re(v);
+fn inertial(v: Vector3<Dual64>, yaw_rate: f64) -> Vector3<f64> {
+    let val = v.map(|x| x.re);
     let d = v.map(|x| x.eps);
-    add(d, cross([0.0, 0.0, yaw_rate], val))
+    d + Vector3::new(0.0, 0.0, yaw_rate).cross(&val)
 }
 
 /// Balances of a state under inputs, with the accelerations the model gives.
@@ -94,25 +94,23 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
     } else {
         0.0
     };
-    let weight = |mass: f64| scale(lift::<f64>([0.0, 0.0, 1.0]), mass * g);
+    let weight = |mass: f64| Vector3::new(0.0, 0.0, 1.0) * (mass * g);
 
     // Rate of angular momentum about each frame's mass centre (Σ1 comps).
     let h_dot = |inertia: [[f64; 3]; 3],
-                 w: V3<Dual64>,
+                 w: Vector3<Dual64>,
                  spin: Dual64,
                  k_spin: f64,
-                 rot: &[[f64; 3]; 3]|
-     -> V3<f64> {
-        let wb = re(w);
+                 rot: &Matrix3<f64>|
+     -> Vector3<f64> {
+        let inertia = Matrix3::from_fn(|r, c| inertia[r][c]);
+        let wb = w.map(|x| x.re);
         let wdot = w.map(|x| x.eps);
-        let iw = mul(&inertia, wb);
-        let h_spin = [0.0, k_spin * spin.re, 0.0];
-        let h_spin_dot = [0.0, k_spin * spin.eps, 0.0];
-        let body = add(
-            add(mul(&inertia, wdot), cross(wb, add(iw, h_spin))),
-            h_spin_dot,
-        );
-        mul(rot, body)
+        let iw = inertia * wb;
+        let h_spin = Vector3::new(0.0, k_spin * spin.re, 0.0);
+        let h_spin_dot = Vector3::new(0.0, k_spin * spin.eps, 0.0);
+        let body = (inertia * wdot + wb.cross(&(iw + h_spin))) + h_spin_dot;
+        rot * body
     };
     let kr = v.wheels.rear.spin_inertia + v.flywheels.rear.inertia * v.flywheels.rear.ratio;
     let kf = v.wheels.front.spin_inertia + v.flywheels.front.inertia * v.flywheels.front.ratio;
@@ -132,25 +130,25 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
     );
 
     let fd = drag(model, r);
-    let (mut force, mut moment) = (zero::<f64>(), zero::<f64>());
+    let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
     if model.options().tires {
         for (k, at) in [(0, p.p), (1, p.s)] {
             let f = c[k].force();
-            force = add(force, f);
-            moment = add(moment, add(cross(at, f), c[k].moment()));
+            force += f;
+            moment += at.cross(&f) + c[k].moment();
         }
     }
-    force = add(force, fd);
-    moment = add(moment, cross(p.cp, fd));
+    force += fd;
+    moment += p.cp.cross(&fd);
     for (mass, at, a) in [
         (v.rear_frame.mass, p.gr, a_gr),
         (v.front_frame.mass, p.gf, a_gf),
     ] {
-        let net = sub(weight(mass), scale(a, mass));
-        force = add(force, net);
-        moment = add(moment, cross(at, net));
+        let net = weight(mass) - a * mass;
+        force += net;
+        moment += at.cross(&net);
     }
-    moment = sub(moment, add(hr, hf));
+    moment -= hr + hf;
     let (reaction_vertical, reaction_pitch) = (-force[2], -moment[1]);
     if model.options().front_contact == FrontContact::Exact {
         // Vertical reactions Nr at P, Nf at S (force −N ẑ) cancelling the
@@ -161,9 +159,9 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
         let nf = (-my - px * fz) / (sx - px);
         let nr = fz - nf;
         for (n, at) in [(nr, p.p), (nf, p.s)] {
-            let f = scale(down(), -n);
-            force = add(force, f);
-            moment = add(moment, cross(at, f));
+            let f = down() * -n;
+            force += f;
+            moment += at.cross(&f);
         }
     }
 
@@ -172,10 +170,10 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
         - inputs.tau_front * qd[crate::coords::THETA_F];
     let (mut slip, mut tire_m) = (0.0, 0.0);
     if model.options().tires {
-        slip = dot(c[0].force(), r.v_p_material) + dot(c[1].force(), r.v_s_material);
-        tire_m = dot(c[0].moment(), r.omega_wr) + dot(c[1].moment(), r.omega_wf);
+        slip = c[0].force().dot(&r.v_p_material) + c[1].force().dot(&r.v_s_material);
+        tire_m = c[0].moment().dot(&r.omega_wr) + c[1].moment().dot(&r.omega_wf);
     }
-    let aero = dot(fd, r.v_cp);
+    let aero = fd.dot(&r.v_cp);
     let k = if model.options().damper {
         v.steering.damper
     } else {
@@ -185,8 +183,8 @@ pub fn detail(model: &Model, state: &State, inputs: &Inputs) -> BalanceDetail {
     let steer = inputs.tau_steer * dd - k * dd * dd;
     let t_rate = kinetic(model, &rt).eps;
     let v_rate = -g
-        * (v.rear_frame.mass * dot(rt.v_gr.map(|x| x.re), down())
-            + v.front_frame.mass * dot(r.v_gf, down()));
+        * (v.rear_frame.mass * rt.v_gr.map(|x| x.re).dot(&down())
+            + v.front_frame.mass * r.v_gf.dot(&down()));
     let energy_rate = t_rate + v_rate;
     let power = drive + slip + tire_m + aero + steer - energy_rate;
 

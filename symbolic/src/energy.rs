@@ -8,11 +8,16 @@
 //! ½ i [(ωy + θ̇)² − ωy²] with ωy the frame's rate about the axle (43), a
 //! flywheel geared at ratio n adds ½ i_fly [(ωy + n θ̇)² − ωy²].
 
+use nalgebra::{Matrix3, Vector3};
 use vehicle::Scalar;
 
 use crate::Model;
 use crate::kinematics::{Pose, Rates};
-use crate::vec3::{bilinear, dot};
+
+/// Bilinear form aᵀ I b of a constant symmetric matrix `i` (rows).
+fn bilinear<S: Scalar>(i: &[[f64; 3]; 3], a: Vector3<S>, b: Vector3<S>) -> S {
+    a.dot(&(Matrix3::from_fn(|r, c| S::from(i[r][c])) * b))
+}
 
 /// Kinetic energy T [J] of the rates: T = ½ B(r, r).
 pub fn kinetic<S: Scalar>(m: &Model, r: &Rates<S>) -> S {
@@ -24,13 +29,13 @@ pub fn kinetic<S: Scalar>(m: &Model, r: &Rates<S>) -> S {
 /// mass matrix Mij = B(ei, ej), all mirror-exact in floating point.
 pub fn kinetic_form<S: Scalar>(m: &Model, a: &Rates<S>, b: &Rates<S>) -> S {
     let v = &m.vehicle;
-    let rear = dot(a.v_gr, b.v_gr) * v.rear_frame.mass
+    let rear = a.v_gr.dot(&b.v_gr) * v.rear_frame.mass
         + bilinear(
             &v.rear_frame.inertia.matrix(),
             a.omega_r_body,
             b.omega_r_body,
         );
-    let front = dot(a.v_gf, b.v_gf) * v.front_frame.mass
+    let front = a.v_gf.dot(&b.v_gf) * v.front_frame.mass
         + bilinear(
             &v.front_frame.inertia.matrix(),
             a.omega_f_body,

@@ -1,33 +1,24 @@
 //! Tire contact, loads and the generalized forces Q (eqs. 2–6).
 
+use nalgebra::Vector3;
 use vehicle::Scalar;
 use vehicle::tire::{self, Slip};
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::kinematics::{Pose, Rates, TireFrame, down, front_tire_frame, rear_tire_frame};
 use crate::model::{ForceModel, LoadModel};
-use crate::vec3::{V3, add, dot, lift, scale};
 use crate::{Inputs, Model};
 
 pub use crate::types::Contact;
 
 impl<S: Scalar> Contact<S> {
     /// Force of the road on the tire (Σ1 components): X x_T + Y y_T − Z ẑ [N].
-    pub fn force(&self) -> V3<S> {
-        add(
-            add(
-                scale(self.frame.x_t, self.forces.x),
-                scale(self.frame.y_t, self.forces.y),
-            ),
-            scale(down(), -self.load),
-        )
+    pub fn force(&self) -> Vector3<S> {
+        (self.frame.x_t * self.forces.x + self.frame.y_t * self.forces.y) + down() * -self.load
     }
     /// Tire moment on the wheel: Mx x_T + Mz ẑ [N m].
-    pub fn moment(&self) -> V3<S> {
-        add(
-            scale(self.frame.x_t, self.forces.mx),
-            scale(down(), self.forces.mz),
-        )
+    pub fn moment(&self) -> Vector3<S> {
+        self.frame.x_t * self.forces.mx + down() * self.forces.mz
     }
 }
 
@@ -36,14 +27,14 @@ impl<S: Scalar> Contact<S> {
 /// forward speed (our reading of the missing eq. 17; paper-notes).
 pub fn slip<S: Scalar>(
     frame: &TireFrame<S>,
-    v_material: V3<S>,
-    v_point: V3<S>,
+    v_material: Vector3<S>,
+    v_point: Vector3<S>,
     camber: S,
 ) -> (Slip<S>, S) {
-    let vx = dot(v_point, frame.x_t);
+    let vx = v_point.dot(&frame.x_t);
     let inv = vx.abs().recip();
-    let lambda = -dot(v_material, frame.x_t) * inv;
-    let alpha = (-dot(v_material, frame.y_t) * inv).atan();
+    let lambda = -v_material.dot(&frame.x_t) * inv;
+    let alpha = (-v_material.dot(&frame.y_t) * inv).atan();
     (
         Slip {
             lambda,
@@ -93,14 +84,14 @@ pub fn contacts<S: Scalar>(
 
 /// Aerodynamic drag on the centre of pressure, horizontal, opposing its
 /// velocity: −½ ρ Cd A |v| v [N].
-pub fn drag<S: Scalar>(m: &Model, r: &Rates<S>) -> V3<S> {
+pub fn drag<S: Scalar>(m: &Model, r: &Rates<S>) -> Vector3<S> {
     let a = &m.vehicle.aero;
     if !m.options.aero {
-        return lift([0.0; 3]);
+        return Vector3::new(0.0, 0.0, 0.0).map(S::from);
     }
-    let v = [r.v_cp[0], r.v_cp[1], S::zero()];
+    let v = Vector3::new(r.v_cp[0], r.v_cp[1], S::zero());
     let speed = (v[0] * v[0] + v[1] * v[1]).sqrt();
-    scale(v, -speed * (0.5 * a.air_density * a.drag_area))
+    v * (-speed * (0.5 * a.air_density * a.drag_area))
 }
 
 /// Fixed-point iterations of the quasi-static transfer: each shrinks the
@@ -139,7 +130,7 @@ pub fn exact<S: Scalar>(
     m: &Model,
     unit: &[Rates<S>; N_DOF],
     c: &[Contact<S>; 2],
-    drag: V3<S>,
+    drag: Vector3<S>,
 ) -> [S; N_DOF] {
     let (fr, mr) = (c[0].force(), c[0].moment());
     let (ff, mf) = (c[1].force(), c[1].moment());
@@ -147,12 +138,12 @@ pub fn exact<S: Scalar>(
     for (j, u) in unit.iter().enumerate() {
         let mut s = S::zero();
         if m.options.tires {
-            s += dot(fr, u.v_p_material)
-                + dot(mr, u.omega_wr)
-                + dot(ff, u.v_s_material)
-                + dot(mf, u.omega_wf);
+            s += fr.dot(&u.v_p_material)
+                + mr.dot(&u.omega_wr)
+                + ff.dot(&u.v_s_material)
+                + mf.dot(&u.omega_wf);
         }
-        q[j] = s + dot(drag, u.v_cp);
+        q[j] = s + drag.dot(&u.v_cp);
     }
     q
 }
@@ -160,7 +151,12 @@ pub fn exact<S: Scalar>(
 /// The paper's generalized forces, eqs. (2)–(6) as printed (small steer; γ =
 /// δ cos ε; Zi enters (4)–(5) as the force component along z, i.e. −load).
 /// Drag acts along −X1 through A. `Qθ` carries R X only: inputs come apart.
-pub fn paper<S: Scalar>(m: &Model, q: &[S; N_DOF], c: &[Contact<S>; 2], drag: V3<S>) -> [S; N_DOF] {
+pub fn paper<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    c: &[Contact<S>; 2],
+    drag: Vector3<S>,
+) -> [S; N_DOF] {
     let g = &m.vehicle.geometry;
     let (sphi, cphi) = q[PHI].sin_cos();
     let (se, ce) = g.caster.sin_cos();

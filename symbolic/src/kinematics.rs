@@ -16,12 +16,12 @@
 //! pitch μ(φ, δ) of [`crate::pitch`] holds S on the road and adds μ̇ about
 //! the rear axle to the rear frame's angular velocity.
 
+use nalgebra::Vector3;
 use vehicle::Scalar;
 
 use crate::Model;
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::model::FrontContact;
-use crate::vec3::{self, add, cross, dot, lift, mul, scale, sub};
 use crate::{pitch, torus};
 
 pub use crate::types::{Pose, Rates, TireFrame};
@@ -40,26 +40,17 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
     };
     let pl = torus::placement(m, q[PHI], q[DELTA], pitch.map(|p| p.mu));
     let (r2, r3, r4, t) = (pl.r2, pl.r3, pl.r4, pl.t);
-    let gr = add(t, mul(&r2, lift([0.0, 0.0, -g.h])));
+    let gr = t + r2 * Vector3::new(0.0, 0.0, -g.h).map(S::from);
     let h = pl.h;
-    let gf = add(
-        h,
-        add(
-            mul(&r3, lift([0.0, 0.0, -g.f])),
-            mul(&r4, lift([g.e, 0.0, 0.0])),
-        ),
-    );
+    let gf = h
+        + (r3 * Vector3::new(0.0, 0.0, -g.f).map(S::from)
+            + r4 * Vector3::new(g.e, 0.0, 0.0).map(S::from));
     // P = O + ρr ẑ: b behind A on the road, whatever φ and μ.
     let (rho_r, _) = m.crown_radii();
-    let p = add(pl.o_r, scale(down(), S::from(rho_r)));
+    let p = pl.o_r + down() * S::from(rho_r);
     let ar = &m.vehicle.aero;
-    let cp = add(
-        t,
-        mul(
-            &r2,
-            lift([-g.b + ar.cp_ahead_of_rear_contact, 0.0, -ar.cp_height]),
-        ),
-    );
+    let cp =
+        t + r2 * Vector3::new(-g.b + ar.cp_ahead_of_rear_contact, 0.0, -ar.cp_height).map(S::from);
     let (sphi, cphi) = q[PHI].sin_cos();
     let z = S::zero();
     let (mu, mu_phi, mu_delta) = pitch.map_or((z, z, z), |p| (p.mu, p.mu_phi, p.mu_delta));
@@ -81,7 +72,7 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
         u_f: pl.u_f,
         w_f: pl.w_f,
         o_r: pl.o_r,
-        pitch_axis: [z, cphi, sphi],
+        pitch_axis: Vector3::new(z, cphi, sphi),
         mu,
         mu_phi,
         mu_delta,
@@ -92,45 +83,37 @@ pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
 pub fn rates<S: Scalar>(m: &Model, pose: &Pose<S>, qd: &[S; N_DOF]) -> Rates<S> {
     let (c, s) = (pose.cos_psi, pose.sin_psi);
     let z = S::zero();
-    let v_a = [c * qd[X] + s * qd[Y], -s * qd[X] + c * qd[Y], z];
-    let omega_yaw = [z, z, qd[PSI]];
+    let v_a = Vector3::new(c * qd[X] + s * qd[Y], -s * qd[X] + c * qd[Y], z);
+    let omega_yaw = Vector3::new(z, z, qd[PSI]);
     // Roll about the O line, pitch μ̇ = μφ φ̇ + μδ δ̇ about the rear axle.
     let mu_dot = pose.mu_phi * qd[PHI] + pose.mu_delta * qd[DELTA];
-    let omega_r = add([qd[PHI], z, qd[PSI]], scale(pose.pitch_axis, mu_dot));
-    let omega_f = add(omega_r, scale(vec3::col(&pose.r3, 2), qd[DELTA]));
-    let omega_r_body = vec3::mul_t(&pose.r2, omega_r);
-    let omega_f_body = vec3::mul_t(&pose.r4, omega_f);
+    let omega_r = Vector3::new(qd[PHI], z, qd[PSI]) + pose.pitch_axis * mu_dot;
+    let omega_f = omega_r + pose.r3.column(2).into_owned() * qd[DELTA];
+    let omega_r_body = pose.r2.tr_mul(&omega_r);
+    let omega_f_body = pose.r4.tr_mul(&omega_f);
     // Velocity of the rear-frame point at A: Cr moves with the rolled frame
     // (v_A + ω_roll ∧ Cr − φ̇ X1 ∧ O), the rear frame turns about Cr at ωr.
-    let v_o = sub(
-        sub(v_a, scale(cross(lift([1.0, 0.0, 0.0]), pose.o_r), qd[PHI])),
-        scale(cross(pose.pitch_axis, pose.cr), mu_dot),
-    );
-    let v_gr = add(v_o, cross(omega_r, pose.gr));
-    let v_h = add(v_o, cross(omega_r, pose.h));
-    let v_gf = add(v_h, cross(omega_f, sub(pose.gf, pose.h)));
-    let v_cr = add(v_o, cross(omega_r, pose.cr));
-    let v_cf = add(v_h, cross(omega_f, sub(pose.cf, pose.h)));
-    let omega_wr = add(omega_r, scale(vec3::col(&pose.r2, 1), qd[THETA_R]));
-    let omega_wf = add(omega_f, scale(pose.n_f, qd[THETA_F]));
-    let v_p_material = add(v_cr, cross(omega_wr, sub(pose.p, pose.cr)));
-    let v_s_material = add(v_cf, cross(omega_wf, sub(pose.s, pose.cf)));
-    let v_p = add(v_a, cross(omega_yaw, pose.p));
+    let x1 = Vector3::new(1.0, 0.0, 0.0).map(S::from);
+    let v_o = (v_a - x1.cross(&pose.o_r) * qd[PHI]) - pose.pitch_axis.cross(&pose.cr) * mu_dot;
+    let v_gr = v_o + omega_r.cross(&pose.gr);
+    let v_h = v_o + omega_r.cross(&pose.h);
+    let v_gf = v_h + omega_f.cross(&(pose.gf - pose.h));
+    let v_cr = v_o + omega_r.cross(&pose.cr);
+    let v_cf = v_h + omega_f.cross(&(pose.cf - pose.h));
+    let omega_wr = omega_r + pose.r2.column(1).into_owned() * qd[THETA_R];
+    let omega_wf = omega_f + pose.n_f * qd[THETA_F];
+    let v_p_material = v_cr + omega_wr.cross(&(pose.p - pose.cr));
+    let v_s_material = v_cf + omega_wf.cross(&(pose.s - pose.cf));
+    let v_p = v_a + omega_yaw.cross(&pose.p);
     // S = Cf + (Rf − ρf) u + ρf ẑ, u = w/|w|, w = ẑ − (ẑ·n) n, ṅ = ωf ∧ n.
     let zh = down::<S>();
     let n = pose.n_f;
-    let n_dot = cross(omega_f, n);
-    let w_dot = sub(scale(n, -dot(zh, n_dot)), scale(n_dot, dot(zh, n)));
-    let u_dot = scale(
-        sub(w_dot, scale(pose.u_f, dot(pose.u_f, w_dot))),
-        pose.w_f.recip(),
-    );
+    let n_dot = omega_f.cross(&n);
+    let w_dot = n * -zh.dot(&n_dot) - n_dot * zh.dot(&n);
+    let u_dot = (w_dot - pose.u_f * pose.u_f.dot(&w_dot)) * pose.w_f.recip();
     let (_, rho_f) = m.crown_radii();
-    let v_s = add(
-        v_cf,
-        scale(u_dot, S::from(m.vehicle.geometry.front_radius - rho_f)),
-    );
-    let v_cp = add(v_o, cross(omega_r, pose.cp));
+    let v_s = v_cf + u_dot * S::from(m.vehicle.geometry.front_radius - rho_f);
+    let v_cp = v_o + omega_r.cross(&pose.cp);
     Rates {
         v_a,
         omega_r,
@@ -155,8 +138,8 @@ pub fn rates<S: Scalar>(m: &Model, pose: &Pose<S>, qd: &[S; N_DOF]) -> Rates<S> 
 /// Rear tire frame: heading X1, camber φ (exact for the thin disc).
 pub fn rear_tire_frame<S: Scalar>(q: &[S; N_DOF]) -> TireFrame<S> {
     TireFrame {
-        x_t: lift([1.0, 0.0, 0.0]),
-        y_t: lift([0.0, 1.0, 0.0]),
+        x_t: Vector3::new(1.0, 0.0, 0.0).map(S::from),
+        y_t: Vector3::new(0.0, 1.0, 0.0).map(S::from),
         camber: q[PHI],
     }
 }
@@ -164,12 +147,12 @@ pub fn rear_tire_frame<S: Scalar>(q: &[S; N_DOF]) -> TireFrame<S> {
 /// Front tire frame: heading along Y4 ∧ ẑ, camber asin(Y4·ẑ).
 pub fn front_tire_frame<S: Scalar>(pose: &Pose<S>) -> TireFrame<S> {
     let z = down::<S>();
-    let x = cross(pose.n_f, z);
-    let x_t = scale(x, vec3::norm(x).recip());
-    let y_t = cross(z, x_t);
+    let x = pose.n_f.cross(&z);
+    let x_t = x * x.dot(&x).sqrt().recip();
+    let y_t = z.cross(&x_t);
     TireFrame {
         x_t,
         y_t,
-        camber: dot(pose.n_f, z).asin(),
+        camber: pose.n_f.dot(&z).asin(),
     }
 }

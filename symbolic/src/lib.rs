@@ -23,11 +23,11 @@ pub mod linearize;
 pub mod model;
 pub mod multistep;
 pub mod pitch;
+pub mod rotation;
 pub mod sim;
 pub mod torus;
 pub mod trim;
 pub mod types;
-pub mod vec3;
 
 pub use coords::{Inputs, N_DOF, State};
 pub use model::{

@@ -420,7 +420,7 @@ impl<'m> Simulator<'m> {
 pub fn observe(model: &Model, t: f64, state: &State, inputs: &Inputs) -> Observation {
     let ev = dynamics::evaluate(model, &state.q, &state.qd);
     let (_, c) = dynamics::generalized_forces(model, &state.q, &state.qd, &ev, inputs);
-    observation(t, state, inputs, ev.rates.v_a, &c)
+    observation(t, state, inputs, ev.rates.v_a.into(), &c)
 }
 
 /// The observation from an evaluation's velocity of A `va` [m/s] and contacts.

@@ -21,11 +21,13 @@
 use vehicle::Scalar;
 
 use crate::Model;
-use crate::vec3::{self, M3, V3, add, dot, lift, mul, scale, sub};
+use nalgebra::{Matrix3, Vector3};
+
+use crate::rotation::{rot_x, rot_y, rot_z};
 
 /// Unit vector ẑ (down), the road normal pointing into the road.
-pub fn down<S: Scalar>() -> V3<S> {
-    lift([0.0, 0.0, 1.0])
+pub fn down<S: Scalar>() -> Vector3<S> {
+    Vector3::new(0.0, 0.0, 1.0).map(S::from)
 }
 
 /// Orientation and placement of the rear and front frames (Σ1 components,
@@ -33,27 +35,27 @@ pub fn down<S: Scalar>() -> V3<S> {
 #[derive(Debug, Clone, Copy)]
 pub struct Placement<S> {
     /// Σ2 (rear frame), Σ3 (rear frame, along the steering axis), Σ4 (front frame).
-    pub r2: M3<S>,
-    pub r3: M3<S>,
-    pub r4: M3<S>,
+    pub r2: Matrix3<S>,
+    pub r3: Matrix3<S>,
+    pub r4: Matrix3<S>,
     /// Position of the rear-frame point that sits at A upright: T.
-    pub t: V3<S>,
+    pub t: Vector3<S>,
     /// Rear wheel centre Cr.
-    pub cr: V3<S>,
+    pub cr: Vector3<S>,
     /// Rear-frame cross-section centre O of the rear tire (fixed in Σ1).
-    pub o_r: V3<S>,
+    pub o_r: Vector3<S>,
     /// Foot H of the steering axis: T + R3 (a, 0, 0).
-    pub h: V3<S>,
+    pub h: Vector3<S>,
     /// Front wheel centre Cf.
-    pub cf: V3<S>,
+    pub cf: Vector3<S>,
     /// Front spin axis Y4.
-    pub n_f: V3<S>,
+    pub n_f: Vector3<S>,
     /// Unit vector from Cf to the lowest point, in the wheel plane.
-    pub u_f: V3<S>,
+    pub u_f: Vector3<S>,
     /// |ẑ − (ẑ·Y4) Y4|, the normalizer of u_f.
     pub w_f: S,
     /// Lowest point of the front torus: Cf + (Rf − ρf) u_f + ρf ẑ.
-    pub s: V3<S>,
+    pub s: Vector3<S>,
 }
 
 /// Rotations and points for roll φ, steer δ and (with the pitch constraint)
@@ -64,31 +66,28 @@ pub fn placement<S: Scalar>(m: &Model, phi: S, delta: S, mu: Option<S>) -> Place
     let (sphi, cphi) = phi.sin_cos();
     let (sd, cd) = delta.sin_cos();
     let (se, ce) = g.caster.sin_cos();
-    let roll = vec3::rot_x(sphi, cphi);
+    let roll = rot_x(sphi, cphi);
     let r2 = match mu {
         None => roll,
         Some(mu) => {
             let (sm, cm) = mu.sin_cos();
-            vec3::matmul(&roll, &vec3::rot_y(sm, cm))
+            roll * rot_y(sm, cm)
         }
     };
-    let r3 = vec3::matmul(&r2, &vec3::rot_y(S::from(se), S::from(ce)));
-    let r4 = vec3::matmul(&r3, &vec3::rot_z(sd, cd));
-    let o_r = lift([-g.b, 0.0, -rho_r]);
-    let cr = add(o_r, mul(&roll, lift([0.0, 0.0, -(g.rear_radius - rho_r)])));
-    let t = sub(cr, mul(&r2, lift([-g.b, 0.0, -g.rear_radius])));
-    let h = add(t, mul(&r3, lift([g.a, 0.0, 0.0])));
+    let r3 = r2 * rot_y(S::from(se), S::from(ce));
+    let r4 = r3 * rot_z(sd, cd);
+    let o_r = Vector3::new(-g.b, 0.0, -rho_r).map(S::from);
+    let cr = o_r + roll * Vector3::new(0.0, 0.0, -(g.rear_radius - rho_r)).map(S::from);
+    let t = cr - r2 * Vector3::new(-g.b, 0.0, -g.rear_radius).map(S::from);
+    let h = t + r3 * Vector3::new(g.a, 0.0, 0.0).map(S::from);
     let (d, zc) = m.front_wheel_offset;
-    let cf = add(h, mul(&r4, lift([d, 0.0, zc])));
-    let n_f = vec3::col(&r4, 1);
+    let cf = h + r4 * Vector3::new(d, 0.0, zc).map(S::from);
+    let n_f = r4.column(1).into_owned();
     let z = down::<S>();
-    let w = sub(z, scale(n_f, dot(z, n_f)));
-    let w_f = vec3::norm(w);
-    let u_f = scale(w, w_f.recip());
-    let s = add(
-        add(cf, scale(u_f, S::from(g.front_radius - rho_f))),
-        scale(z, S::from(rho_f)),
-    );
+    let w = z - n_f * z.dot(&n_f);
+    let w_f = w.dot(&w).sqrt();
+    let u_f = w * w_f.recip();
+    let s = (cf + u_f * S::from(g.front_radius - rho_f)) + z * S::from(rho_f);
     Placement {
         r2,
         r3,

@@ -2,52 +2,53 @@
 //! of the kinematics, the tire frames and contacts, the evaluation (M, the
 //! Lagrangian terms, the energies) and the simulator's right-hand side.
 //!
-//! A leaf: it names no module of the crate but the 3-vector algebra and the
-//! coordinates' count, so the generated code ([`crate::generated`]), which
-//! fills these structs, depends on nothing that runs it.
+//! A leaf: it names no module of the crate but the coordinates' count (the
+//! 3-vectors and 3×3 matrices are nalgebra's `Vector3`, `Matrix3`), so the
+//! generated code ([`crate::generated`]), which fills these structs,
+//! depends on nothing that runs it.
 
+use nalgebra::{Matrix3, Vector3};
 use vehicle::Scalar;
 use vehicle::tire::{Slip, TireForces};
 
 use crate::coords::N_DOF;
-use crate::vec3::{M3, V3};
 
 /// Configuration-dependent geometry (components in Σ1, points from A) [m].
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct Pose<S> {
     /// cos ψ, sin ψ.
     pub cos_psi: S,
     pub sin_psi: S,
     /// Orientation of Σ2 (rear frame) in Σ1: columns are X2, Y2, Z2.
-    pub r2: M3<S>,
+    pub r2: Matrix3<S>,
     /// Orientation of Σ3 (rear frame, axes along the steering axis).
-    pub r3: M3<S>,
+    pub r3: Matrix3<S>,
     /// Orientation of Σ4 (front frame).
-    pub r4: M3<S>,
+    pub r4: Matrix3<S>,
     /// Rear-frame mass centre Gr.
-    pub gr: V3<S>,
+    pub gr: Vector3<S>,
     /// Foot H of the steering axis: A + a X3.
-    pub h: V3<S>,
+    pub h: Vector3<S>,
     /// Front-frame mass centre Gf.
-    pub gf: V3<S>,
+    pub gf: Vector3<S>,
     /// Rear and front wheel centres.
-    pub cr: V3<S>,
-    pub cf: V3<S>,
+    pub cr: Vector3<S>,
+    pub cf: Vector3<S>,
     /// Rear and front contact points P, S.
-    pub p: V3<S>,
-    pub s: V3<S>,
+    pub p: Vector3<S>,
+    pub s: Vector3<S>,
     /// Aerodynamic centre of pressure (fixed in the rear frame).
-    pub cp: V3<S>,
+    pub cp: Vector3<S>,
     /// Front spin axis Y4.
-    pub n_f: V3<S>,
+    pub n_f: Vector3<S>,
     /// Unit vector from the front wheel centre to S, in the wheel plane.
-    pub u_f: V3<S>,
+    pub u_f: Vector3<S>,
     /// |ẑ − (ẑ·Y4) Y4|, the normalizer of u_f.
     pub w_f: S,
     /// Rear tire cross-section centre O on the roll axis (fixed in Σ1) [m].
-    pub o_r: V3<S>,
+    pub o_r: Vector3<S>,
     /// Pitch axis Rx(φ) Y (the rear axle direction) [-].
-    pub pitch_axis: V3<S>,
+    pub pitch_axis: Vector3<S>,
     /// Pitch μ [rad] and its partials ∂μ/∂φ, ∂μ/∂δ [-] (zero without the
     /// front-contact constraint).
     pub mu: S,
@@ -56,35 +57,35 @@ pub struct Pose<S> {
 }
 
 /// Velocity-level kinematics; linear in q̇ at a fixed pose.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct Rates<S> {
     /// Velocity of A [m/s].
-    pub v_a: V3<S>,
+    pub v_a: Vector3<S>,
     /// Angular velocity of the rear frame Σ2 (Σ1 components) [rad/s].
-    pub omega_r: V3<S>,
+    pub omega_r: Vector3<S>,
     /// Angular velocity of the front frame Σ4 [rad/s].
-    pub omega_f: V3<S>,
+    pub omega_f: Vector3<S>,
     /// ωr in Σ2 components (eq. 35) [rad/s].
-    pub omega_r_body: V3<S>,
+    pub omega_r_body: Vector3<S>,
     /// ωf in Σ4 components (eq. 39) [rad/s].
-    pub omega_f_body: V3<S>,
+    pub omega_f_body: Vector3<S>,
     /// Velocities of Gr (eq. 34) and Gf (eq. 38) [m/s].
-    pub v_gr: V3<S>,
-    pub v_gf: V3<S>,
+    pub v_gr: Vector3<S>,
+    pub v_gf: Vector3<S>,
     /// Wheel spin rates θ̇r, θ̇f relative to their frames [rad/s].
     pub spin_r: S,
     pub spin_f: S,
     /// Total angular velocities of the wheels (eq. 43) [rad/s].
-    pub omega_wr: V3<S>,
-    pub omega_wf: V3<S>,
+    pub omega_wr: Vector3<S>,
+    pub omega_wf: Vector3<S>,
     /// Velocities of the tread material at P and S [m/s].
-    pub v_p_material: V3<S>,
-    pub v_s_material: V3<S>,
+    pub v_p_material: Vector3<S>,
+    pub v_s_material: Vector3<S>,
     /// Velocities of the contact points P and S as geometric points [m/s].
-    pub v_p: V3<S>,
-    pub v_s: V3<S>,
+    pub v_p: Vector3<S>,
+    pub v_s: Vector3<S>,
     /// Velocity of the centre of pressure [m/s].
-    pub v_cp: V3<S>,
+    pub v_cp: Vector3<S>,
     /// Steer rate δ̇ [rad/s].
     pub steer_rate: S,
 }
@@ -93,8 +94,8 @@ pub struct Rates<S> {
 /// and the camber φ* of the wheel plane (components in Σ1).
 #[derive(Debug, Clone, Copy)]
 pub struct TireFrame<S> {
-    pub x_t: V3<S>,
-    pub y_t: V3<S>,
+    pub x_t: Vector3<S>,
+    pub y_t: Vector3<S>,
     /// Camber φ* [rad], positive leaning right.
     pub camber: S,
 }
@@ -112,7 +113,7 @@ pub struct Contact<S> {
 }
 
 /// Everything one evaluation of the dynamics computes.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Evaluation<S> {
     pub pose: Pose<S>,
     /// Rates at the actual q̇.
@@ -174,9 +175,9 @@ impl<S: Scalar> Pose<S> {
         Pose {
             cos_psi: f(self.cos_psi),
             sin_psi: f(self.sin_psi),
-            r2: self.r2.map(|row| row.map(&f)),
-            r3: self.r3.map(|row| row.map(&f)),
-            r4: self.r4.map(|row| row.map(&f)),
+            r2: self.r2.map(&f),
+            r3: self.r3.map(&f),
+            r4: self.r4.map(&f),
             gr: self.gr.map(&f),
             h: self.h.map(&f),
             gf: self.gf.map(&f),
@@ -193,6 +194,78 @@ impl<S: Scalar> Pose<S> {
             mu: f(self.mu),
             mu_phi: f(self.mu_phi),
             mu_delta: f(self.mu_delta),
+        }
+    }
+}
+
+// By hand: nalgebra's zero matrices need `S: Scalar`, which a derive would
+// not ask of `S`.
+impl<S: Scalar> Default for Pose<S> {
+    fn default() -> Self {
+        let (z, v, m) = (S::zero(), Vector3::zeros(), Matrix3::zeros());
+        Pose {
+            cos_psi: z,
+            sin_psi: z,
+            r2: m,
+            r3: m,
+            r4: m,
+            gr: v,
+            h: v,
+            gf: v,
+            cr: v,
+            cf: v,
+            p: v,
+            s: v,
+            cp: v,
+            n_f: v,
+            u_f: v,
+            w_f: z,
+            o_r: v,
+            pitch_axis: v,
+            mu: z,
+            mu_phi: z,
+            mu_delta: z,
+        }
+    }
+}
+
+impl<S: Scalar> Default for Rates<S> {
+    fn default() -> Self {
+        let (z, v) = (S::zero(), Vector3::zeros());
+        Rates {
+            v_a: v,
+            omega_r: v,
+            omega_f: v,
+            omega_r_body: v,
+            omega_f_body: v,
+            v_gr: v,
+            v_gf: v,
+            spin_r: z,
+            spin_f: z,
+            omega_wr: v,
+            omega_wf: v,
+            v_p_material: v,
+            v_s_material: v,
+            v_p: v,
+            v_s: v,
+            v_cp: v,
+            steer_rate: z,
+        }
+    }
+}
+
+impl<S: Scalar> Default for Evaluation<S> {
+    fn default() -> Self {
+        let z = S::zero();
+        Evaluation {
+            pose: Pose::default(),
+            rates: Rates::default(),
+            unit: [Rates::default(); N_DOF],
+            mass: [[z; N_DOF]; N_DOF],
+            lagrange: [z; N_DOF],
+            kinetic: z,
+            potential: z,
+            momentum: [z; N_DOF],
         }
     }
 }

@@ -118,8 +118,8 @@ fn velocities_are_the_derivatives_of_the_positions() {
             ("S", pd.s, r.v_s),
             ("cp", pd.cp, r.v_cp),
         ] {
-            let dp = inertial(pos).map(|x| x.eps);
-            let v = to_inertial(vel);
+            let dp = inertial(pos.into()).map(|x| x.eps);
+            let v = to_inertial(vel.into());
             for k in 0..3 {
                 assert!(
                     (dp[k] - v[k]).abs() < 1e-12 * (1.0 + v[k].abs()),

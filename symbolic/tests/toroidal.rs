@@ -6,12 +6,12 @@
 mod common;
 
 use common::{Rng, vehicle};
+use nalgebra::{Matrix3, Vector3};
 use num_dual::{Dual, Dual64};
 use symbolic::dynamics::{evaluate, state_derivative};
 use symbolic::energy::{kinetic, potential};
 use symbolic::kinematics::{Pose, pose, rates};
 use symbolic::pitch;
-use symbolic::vec3::{M3, V3, col};
 use symbolic::{FrontContact, Model, Options, TireShape};
 
 /// The toroidal model without tires, damper and drag (T and V only).
@@ -32,11 +32,11 @@ fn toroidal_model(options: Options) -> Model {
 /// plane spanned by columns 0 and 2 of `r`, axle column 1, radii R, ρ: the
 /// tube's lowest point is analytic, the angle round the wheel by a dense
 /// scan and golden-section refinement.
-fn torus_lowest_point(c: V3<f64>, r: &M3<f64>, radius: f64, rho: f64) -> V3<f64> {
-    let (e1, e2, n) = (col(r, 0), col(r, 2), col(r, 1));
-    let dir = |a: f64| -> V3<f64> {
+fn torus_lowest_point(c: Vector3<f64>, r: &Matrix3<f64>, radius: f64, rho: f64) -> Vector3<f64> {
+    let (e1, e2, n) = (r.column(0), r.column(2), r.column(1));
+    let dir = |a: f64| -> Vector3<f64> {
         let (s, co) = a.sin_cos();
-        std::array::from_fn(|k| co * e1[k] + s * e2[k])
+        e1 * co + e2 * s
     };
     let height = |a: f64| {
         let rz = dir(a)[2];
@@ -61,7 +61,7 @@ fn torus_lowest_point(c: V3<f64>, r: &M3<f64>, radius: f64, rho: f64) -> V3<f64>
     let a = 0.5 * (lo + hi);
     let u = dir(a);
     let k = rho / u[2].hypot(n[2]);
-    std::array::from_fn(|i| c[i] + (radius - rho) * u[i] + k * (u[2] * u[i] + n[2] * n[i]))
+    c + u * (radius - rho) + (u * u[2] + n * n[2]) * k
 }
 
 /// Reference: the torus surface itself (direct search, no formula of the
@@ -234,12 +234,12 @@ fn mass_matrix_and_lagrange_terms_equal_finite_differences_of_t() {
 }
 
 /// A point of the pose.
-type PointOf = fn(&Pose<f64>) -> V3<f64>;
+type PointOf = fn(&Pose<f64>) -> Vector3<f64>;
 
 /// Inertial components of a Σ1 vector at yaw ψ.
-fn to_inertial(psi: f64, v: V3<f64>) -> V3<f64> {
+fn to_inertial(psi: f64, v: Vector3<f64>) -> Vector3<f64> {
     let (s, c) = psi.sin_cos();
-    [c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]]
+    Vector3::new(c * v[0] - s * v[1], s * v[0] + c * v[1], v[2])
 }
 
 /// Reference: central differences of the inertial positions and
@@ -265,11 +265,10 @@ fn velocities_are_the_time_derivatives_of_the_positions() {
                 (qs, pose(&m, &qs))
             };
             let ((qa, pa), (qb, pb)) = (at(h), at(-h));
-            let pos = |q: &[f64; 7], x: V3<f64>| {
-                let w = to_inertial(q[2], x);
-                [w[0] + q[0], w[1] + q[1], w[2]]
+            let pos = |q: &[f64; 7], x: Vector3<f64>| {
+                to_inertial(q[2], x) + Vector3::new(q[0], q[1], 0.0)
             };
-            let points: [(&str, PointOf, V3<f64>); 7] = [
+            let points: [(&str, PointOf, Vector3<f64>); 7] = [
                 ("Gr", |p| p.gr, r.v_gr),
                 ("Gf", |p| p.gf, r.v_gf),
                 ("P", |p| p.p, r.v_p),
@@ -279,13 +278,11 @@ fn velocities_are_the_time_derivatives_of_the_positions() {
                 ("Cf", |p| p.cf, r.v_s_material),
             ];
             for (name, get, v) in points {
-                let fd: V3<f64> = std::array::from_fn(|k| {
-                    (pos(&qa, get(&pa))[k] - pos(&qb, get(&pb))[k]) / (2.0 * h)
-                });
+                let fd = (pos(&qa, get(&pa)) - pos(&qb, get(&pb))) / (2.0 * h);
                 // Wheel centres: v_C = v_material − ωw ∧ (contact − C).
                 let expect = match name {
-                    "Cr" => sub3(v, cross3(r.omega_wr, sub3(p.p, p.cr))),
-                    "Cf" => sub3(v, cross3(r.omega_wf, sub3(p.s, p.cf))),
+                    "Cr" => v - r.omega_wr.cross(&(p.p - p.cr)),
+                    "Cf" => v - r.omega_wf.cross(&(p.s - p.cf)),
                     _ => v,
                 };
                 let ev = to_inertial(q[2], expect);
@@ -302,22 +299,18 @@ fn velocities_are_the_time_derivatives_of_the_positions() {
             for (name, get, w) in [
                 (
                     "rear",
-                    (|p: &Pose<f64>| p.r2) as fn(&Pose<f64>) -> M3<f64>,
+                    (|p: &Pose<f64>| p.r2) as fn(&Pose<f64>) -> Matrix3<f64>,
                     r.omega_r,
                 ),
                 ("front", |p: &Pose<f64>| p.r4, r.omega_f),
             ] {
-                let rot = |q: &[f64; 7], m3: M3<f64>| -> M3<f64> {
-                    let cols: [V3<f64>; 3] =
-                        std::array::from_fn(|j| to_inertial(q[2], col(&m3, j)));
-                    std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i]))
+                let rot = |q: &[f64; 7], m3: Matrix3<f64>| -> Matrix3<f64> {
+                    Matrix3::from_fn(|i, j| to_inertial(q[2], m3.column(j).into_owned())[i])
                 };
                 let (ra, rb, r0) = (rot(&qa, get(&pa)), rot(&qb, get(&pb)), rot(&q, get(&p)));
-                let rd: M3<f64> = std::array::from_fn(|i| {
-                    std::array::from_fn(|j| (ra[i][j] - rb[i][j]) / (2.0 * h))
-                });
+                let rd = (ra - rb) / (2.0 * h);
                 // Ω = Ṙ Rᵀ, ω = (Ω32, Ω13, Ω21).
-                let om = |i: usize, j: usize| (0..3).map(|k| rd[i][k] * r0[j][k]).sum::<f64>();
+                let om = |i: usize, j: usize| (0..3).map(|k| rd[(i, k)] * r0[(j, k)]).sum::<f64>();
                 let fd = [om(2, 1), om(0, 2), om(1, 0)];
                 let ev = to_inertial(q[2], w);
                 for k in 0..3 {
@@ -331,17 +324,6 @@ fn velocities_are_the_time_derivatives_of_the_positions() {
             }
         }
     }
-}
-
-fn sub3(a: V3<f64>, b: V3<f64>) -> V3<f64> {
-    std::array::from_fn(|k| a[k] - b[k])
-}
-fn cross3(a: V3<f64>, b: V3<f64>) -> V3<f64> {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// Reference: the thin-disc model (the paper's). With both crown radii set

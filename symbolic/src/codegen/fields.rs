@@ -1,8 +1,9 @@
 //! The scalars of an [`Evaluation`], each with the Rust place expression
-//! that names it (`mass[2][1]`, `pose.r2[0][1]`, `unit[3].v_gr[2]`): the
+//! that names it (`mass[2][1]`, `pose.r2[(0, 1)]`, `unit[3].v_gr[2]`): the
 //! outputs of the recording and the left-hand sides of the generated code;
 //! the same for a right-hand side [`Rhs`].
 
+use nalgebra::{Matrix3, Vector3};
 use vehicle::tire::{Slip, TireForces};
 
 use crate::coords::N_DOF;
@@ -30,15 +31,18 @@ pub fn visit<S: Copy>(ev: &Evaluation<S>, f: &mut dyn FnMut(String, S)) {
     }
 }
 
-fn vector<S: Copy>(v: &[S; 3], name: String, f: &mut dyn FnMut(String, S)) {
+fn vector<S: Copy>(v: &Vector3<S>, name: String, f: &mut dyn FnMut(String, S)) {
     for (i, &x) in v.iter().enumerate() {
         f(format!("{name}[{i}]"), x);
     }
 }
 
-fn matrix<S: Copy>(m: &[[S; 3]; 3], name: String, f: &mut dyn FnMut(String, S)) {
-    for (i, row) in m.iter().enumerate() {
-        vector(row, format!("{name}[{i}]"), f);
+/// Row by row, as the arrays it replaced were visited.
+fn matrix<S: Copy>(m: &Matrix3<S>, name: String, f: &mut dyn FnMut(String, S)) {
+    for i in 0..3 {
+        for j in 0..3 {
+            f(format!("{name}[({i}, {j})]"), m[(i, j)]);
+        }
     }
 }
 
@@ -126,15 +130,17 @@ pub fn visit_rhs<S: Copy>(r: &Rhs<S>, f: &mut dyn FnMut(String, S)) {
             f(format!("mass[{i}][{j}]"), x);
         }
     }
-    vector(&r.v_a, "v_a".into(), f);
+    for (i, &x) in r.v_a.iter().enumerate() {
+        f(format!("v_a[{i}]"), x);
+    }
 }
 
 /// A right-hand side of zeros, for the generated code to fill.
 pub fn zero_rhs() -> Rhs<f64> {
     let contact = Contact {
         frame: TireFrame {
-            x_t: [0.0; 3],
-            y_t: [0.0; 3],
+            x_t: Vector3::zeros(),
+            y_t: Vector3::zeros(),
             camber: 0.0,
         },
         slip: Slip {

@@ -12,15 +12,15 @@ use crate::types::Evaluation;
 #[inline(always)]
 #[allow(unused_variables, clippy::all, clippy::pedantic)]
 pub(super) fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], c: &mut [f64; N_CARRIED], out: &mut Evaluation<f64>) {
-    out.pose.r2[0][0] = 1.0;
-    out.pose.r2[0][1] = 0.0;
-    out.pose.r2[0][2] = 0.0;
-    out.pose.r2[1][0] = 0.0;
-    out.pose.r2[2][0] = 0.0;
-    out.pose.r3[0][0] = k[1];
-    out.pose.r3[0][1] = 0.0;
-    out.pose.r3[0][2] = k[0];
-    out.pose.r4[0][2] = k[0];
+    out.pose.r2[(0, 0)] = 1.0;
+    out.pose.r2[(0, 1)] = 0.0;
+    out.pose.r2[(0, 2)] = 0.0;
+    out.pose.r2[(1, 0)] = 0.0;
+    out.pose.r2[(2, 0)] = 0.0;
+    out.pose.r3[(0, 0)] = k[1];
+    out.pose.r3[(0, 1)] = 0.0;
+    out.pose.r3[(0, 2)] = k[0];
+    out.pose.r4[(0, 2)] = k[0];
     out.pose.gr[0] = 0.0;
     out.pose.h[0] = k[6];
     out.pose.cr[0] = k[3];

@@ -4,7 +4,7 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0x1070d6fae78e2797;
+pub const SIGNATURE: u64 = 0x4a43b6d4e7b2114b;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 38;
 /// Number of inputs `x`.

@@ -4,7 +4,7 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0x3bfce5c3ca4d018d;
+pub const SIGNATURE: u64 = 0x67a77667f5acade5;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 62;
 /// Number of inputs `x`.
