@@ -314,16 +314,47 @@ fn damping(p: &Planar, j: &DMatrix<f64>, n_bodies: usize) -> DMatrix<f64> {
     damp
 }
 
+/// The planar model linearized at its own equilibrium: the data, the
+/// Hessian of the potential over [`POSITIONS`], the Jacobian of the
+/// features, the placed bodies and hubs, M and C.
+struct AtRest {
+    p: Planar,
+    hess: DMatrix<f64>,
+    j: DMatrix<f64>,
+    bodies: Vec<Placed>,
+    hubs: [[f64; 2]; 2],
+    mass: DMatrix<f64>,
+    damp: DMatrix<f64>,
+}
+
+impl AtRest {
+    fn of(m: &Machine, v: &vehicle::Vehicle) -> Self {
+        let p = Planar::of(m, v);
+        let q = equilibrium(&p);
+        let (_, hess) = gradient_hessian(&p, &q);
+        let j = jacobian_at(&p, &q);
+        let (bodies, hubs) = p.pose(&q);
+        let mass = mass_matrix(&bodies, &j);
+        let damp = damping(&p, &j, bodies.len());
+        AtRest {
+            p,
+            hess,
+            j,
+            bodies,
+            hubs,
+            mass,
+            damp,
+        }
+    }
+}
+
 /// Quarter cars of the planar model: the sprung body held, the tires'
 /// longitudinal force off, the spins free (the Schur complement of their
 /// block of M); eigenvalues (im ≥ 0) of the (u_f, u_r) system.
 pub fn held_hops(m: &Machine, v: &vehicle::Vehicle) -> Vec<Complex<f64>> {
-    let p = Planar::of(m, v);
-    let q = equilibrium(&p);
-    let (_, hess) = gradient_hessian(&p, &q);
-    let j = jacobian_at(&p, &q);
-    let (bodies, _) = p.pose(&q);
-    let (mass, damp) = (mass_matrix(&bodies, &j), damping(&p, &j, bodies.len()));
+    let AtRest {
+        hess, mass, damp, ..
+    } = AtRest::of(m, v);
     let (held, spins) = ([3, 4], [5, 6]);
     let block = |x: &DMatrix<f64>, r: [usize; 2], c: [usize; 2]| {
         DMatrix::from_fn(2, 2, |i, j| x[(r[i], c[j])])
@@ -358,7 +389,7 @@ pub fn held_hops(m: &Machine, v: &vehicle::Vehicle) -> Vec<Complex<f64>> {
 /// load less the unsprung weight, F_t − (m_w + f m_s) g); c_s + c_t.
 /// Returned as (m, k, c) [kg, N/m, N s/m].
 pub fn quarter_cars(m: &Machine, v: &vehicle::Vehicle) -> [[f64; 3]; 2] {
-    let p = Planar::of(m, v);
+    let AtRest { p, hubs, .. } = AtRest::of(m, v);
     let ce = p.axis_up[1];
     let front = [
         p.sliders.mass + p.front_wheel.mass,
@@ -367,7 +398,6 @@ pub fn quarter_cars(m: &Machine, v: &vehicle::Vehicle) -> [[f64; 3]; 2] {
     ];
     let slope = p.arm[1] / p.lever;
     let f = p.fraction;
-    let (_, hubs) = p.pose(&equilibrium(&p));
     let tire_load = p.tire[0][0] * (p.tire[0][2] - hubs[0][1]);
     let unsprung_weight = (p.rear_wheel.mass + f * p.swingarm.mass) * p.gravity;
     let rise = -p.arm[1];
@@ -405,15 +435,17 @@ pub struct Linear {
 impl Linear {
     /// The model of machine `m` (vehicle `v`) at `speed` [m/s].
     pub fn of(m: &Machine, v: &vehicle::Vehicle, speed: f64) -> Self {
-        let p = Planar::of(m, v);
-        let q = equilibrium(&p);
-        let (_, hess) = gradient_hessian(&p, &q);
-        let j = jacobian_at(&p, &q);
-        let (bodies, hubs) = p.pose(&q);
+        let AtRest {
+            p,
+            hess,
+            j,
+            bodies,
+            hubs,
+            mass,
+            damp,
+        } = AtRest::of(m, v);
         let row = |i: usize| j.row(i).clone_owned();
-        let mass = mass_matrix(&bodies, &j);
         let hub = |w: usize, axis: usize| row(3 * bodies.len() + 2 * w + axis);
-        let damp = damping(&p, &j, bodies.len());
         let spec = v.multibody.as_ref().expect("multibody");
         let minv = mass.try_inverse().expect("mass matrix regular");
         let np = POSITIONS.len();
