@@ -61,7 +61,11 @@ pub fn initial_state(model: &Model, initial: &Initial) -> State {
     s
 }
 
-/// A symbolic simulator at a manoeuvre's running start, time zero.
+/// A symbolic simulator at a manoeuvre's running start, time zero. The
+/// model's generated code is prepared here (its parameters recorded, once
+/// per model), so a run's wall time and real-time factor are the
+/// simulation's alone, as a model compile is not part of a run.
 pub fn symbolic_plant<'m>(model: &'m Model, initial: &Initial, config: SimConfig) -> Simulator<'m> {
+    model.uses_generated_evaluation();
     Simulator::new(model, initial_state(model, initial), config)
 }
