@@ -88,6 +88,7 @@ fn benches(c: &mut Criterion) {
             variants.push(("restart", Stepping::RestartEachInterval));
         } else {
             variants.push(("adams", Stepping::AdamsBashforth));
+            variants.push(("exponential", Stepping::ExponentialAdams));
         }
         for (name, stepping) in variants {
             let config = SimConfig {

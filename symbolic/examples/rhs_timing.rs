@@ -121,6 +121,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let mut steppings = vec![("", Stepping::Continuous)];
         if evaluation == Evaluator::Generated {
             steppings.push((", Adams–Bashforth (opt-in)", Stepping::AdamsBashforth));
+            steppings.push((", exponential Adams", Stepping::ExponentialAdams));
         }
         for (label, stepping) in steppings {
             for (rate, period) in [("100 Hz", 1e-2), ("1 kHz", 1e-3)] {

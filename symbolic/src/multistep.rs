@@ -34,23 +34,42 @@ pub const MAX_INTERVAL_S: f64 = 2e-3;
 const INPUT_DOFS: [usize; 3] = [DELTA, THETA_R, THETA_F];
 
 /// ũ: the input torques as they enter the generalized forces [N m].
-fn input_vector(u: &Inputs) -> [f64; 3] {
+pub(crate) fn input_vector(u: &Inputs) -> [f64; 3] {
     [u.tau_steer, -u.tau_rear, -u.tau_front]
 }
 
 /// f at one past state under the inputs it was evaluated with, and what
 /// changes it under others.
 #[derive(Debug, Clone, Copy)]
-struct Entry {
-    f: [f64; 2 * N_DOF],
+pub(crate) struct Entry {
+    pub(crate) f: [f64; 2 * N_DOF],
     /// C = M⁻¹ E, row i for q̈_i, column k for ũ_k [(m/s² or rad/s²) per N m].
     c: [[f64; 3]; N_DOF],
     u: [f64; 3],
 }
 
 impl Entry {
+    /// The entry for f = `derivative` evaluated under `inputs` with mass
+    /// matrix `mass`.
+    pub(crate) fn new(
+        derivative: &[f64; 2 * N_DOF],
+        mass: &[[f64; N_DOF]; N_DOF],
+        inputs: &Inputs,
+    ) -> Self {
+        let cols: [[f64; N_DOF]; 3] = std::array::from_fn(|k| {
+            let mut e = [0.0; N_DOF];
+            e[INPUT_DOFS[k]] = 1.0;
+            solve_spd(mass, &e)
+        });
+        Entry {
+            f: *derivative,
+            c: std::array::from_fn(|i| [cols[0][i], cols[1][i], cols[2][i]]),
+            u: input_vector(inputs),
+        }
+    }
+
     /// f(x_j, u) for other inputs `u` (ũ).
-    fn under(&self, u: &[f64; 3]) -> [f64; 2 * N_DOF] {
+    pub(crate) fn under(&self, u: &[f64; 3]) -> [f64; 2 * N_DOF] {
         let du = [u[0] - self.u[0], u[1] - self.u[1], u[2] - self.u[2]];
         std::array::from_fn(|i| {
             if i < N_DOF {
@@ -93,17 +112,7 @@ impl History {
         if dt > MAX_INTERVAL_S {
             return;
         }
-        let cols: [[f64; N_DOF]; 3] = std::array::from_fn(|k| {
-            let mut e = [0.0; N_DOF];
-            e[INPUT_DOFS[k]] = 1.0;
-            solve_spd(mass, &e)
-        });
-        let entry = Entry {
-            f: *derivative,
-            c: std::array::from_fn(|i| [cols[0][i], cols[1][i], cols[2][i]]),
-            u: input_vector(inputs),
-        };
-        self.entries.insert(0, entry);
+        self.entries.insert(0, Entry::new(derivative, mass, inputs));
         self.entries.truncate(ORDER);
     }
 

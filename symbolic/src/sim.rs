@@ -33,12 +33,16 @@
 //! tolerances from a 10⁴ times tighter reference where the default's is 0.07
 //! (test `integration_speed`): each tick's input change kinks the trajectory
 //! and the fixed-step extrapolation cannot follow the fast wheel-slip mode
-//! through it. Neither meets 1,000× at 1 kHz with the default accuracy.
+//! through it. [`Stepping::ExponentialAdams`] (opt-in) integrates the
+//! linear part exactly and is 554 tolerances off at 1.6× AB3's time (see
+//! [`crate::exponential`]). None meets 1,000× at 1 kHz with the default
+//! accuracy.
 
 use serde::{Deserialize, Serialize};
 
 use crate::coords::{DELTA, N_DOF, PHI, PSI, THETA_F, THETA_R, X, Y};
 use crate::dynamics;
+use crate::exponential::{ExponentialAdams, Tolerance};
 use crate::forces::{self, Contact};
 use crate::integrate::{self, Carry, Integrator, StepBudget, StepError};
 use crate::multistep::History;
@@ -74,6 +78,13 @@ pub enum Stepping {
     /// right-hand side per interval, no error control) once as many equal
     /// intervals have passed; otherwise as `Continuous` ([`crate::multistep`]).
     AdamsBashforth,
+    /// Opt-in: an interval of at most [`crate::multistep::MAX_INTERVAL_S`] is
+    /// one exponential Adams–Bashforth step (order
+    /// [`crate::exponential::ORDER`], one right-hand side per interval, the
+    /// linear part e^{hA} exact) when its error estimate meets the
+    /// integrator's tolerance; otherwise as `Continuous`
+    /// ([`crate::exponential`]).
+    ExponentialAdams,
 }
 
 /// Which limit of the integrator's budget a run hit.
@@ -216,6 +227,8 @@ pub struct Simulator<'m> {
     mass: Option<[[f64; N_DOF]; N_DOF]>,
     /// Past derivatives for [`Stepping::AdamsBashforth`].
     history: History,
+    /// Past states, derivatives and the frozen Jacobian for [`Stepping::ExponentialAdams`].
+    exponential: ExponentialAdams,
 }
 
 /// What one right-hand-side evaluation leaves behind for the observation.
@@ -251,6 +264,7 @@ impl<'m> Simulator<'m> {
             observed: None,
             mass: None,
             history: History::default(),
+            exponential: ExponentialAdams::default(),
         }
     }
     /// The model being integrated.
@@ -302,7 +316,6 @@ impl<'m> Simulator<'m> {
         let model = self.model;
         let config = self.config;
         let continuous = config.stepping != Stepping::RestartEachInterval;
-        let multistep = config.stepping == Stepping::AdamsBashforth;
         let mut carry = self.carry;
         carry.derivative = if continuous {
             self.carried_derivative(inputs)
@@ -326,9 +339,16 @@ impl<'m> Simulator<'m> {
             std::array::from_fn(|i| if i < N_DOF { qd[i] } else { qdd[i - N_DOF] })
         };
         let x0 = flatten(&self.state);
-        let fixed = multistep
-            .then(|| self.history.step(&x0, inputs, dt))
-            .flatten();
+        let fixed = match (config.stepping, config.integrator) {
+            (Stepping::AdamsBashforth, _) => self.history.step(&x0, inputs, dt),
+            (Stepping::ExponentialAdams, Integrator::DormandPrince { rtol, atol, .. })
+                if dt <= crate::multistep::MAX_INTERVAL_S =>
+            {
+                self.exponential
+                    .step(&x0, inputs, dt, Tolerance { rtol, atol })
+            }
+            _ => None,
+        };
         let result = match fixed {
             Some(x1) => {
                 let d = f(&x1);
@@ -403,9 +423,17 @@ impl<'m> Simulator<'m> {
         self.inputs = *inputs;
         self.observed = observed;
         self.mass = at_end.map(|l| l.mass);
-        match (multistep, self.mass, self.carry.derivative) {
-            (true, Some(mass), Some(d)) => self.history.push(&d, &mass, inputs, dt),
-            _ => self.history.clear(),
+        match (config.stepping, self.mass, self.carry.derivative) {
+            (Stepping::AdamsBashforth, Some(mass), Some(d)) => {
+                self.history.push(&d, &mass, inputs, dt)
+            }
+            (Stepping::ExponentialAdams, Some(mass), Some(d)) => {
+                self.exponential.push(model, &x1, &d, &mass, inputs, dt, t1)
+            }
+            _ => {
+                self.history.clear();
+                self.exponential.clear();
+            }
         }
         Ok(())
     }

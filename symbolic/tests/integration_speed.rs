@@ -7,10 +7,10 @@ mod common;
 use common::vehicle;
 use symbolic::coords::{DELTA, PHI};
 use symbolic::integrate::{DEFAULT_MIN_STEP_S, Integrator};
-use symbolic::multistep;
 use symbolic::sim::{Failure, SimConfig, Simulator, StepLimit, Stepping, observe};
 use symbolic::trim::{TrimTarget, solve};
 use symbolic::{Inputs, Model, Options, State};
+use symbolic::{exponential, multistep};
 
 /// Control period of the closed loop below [s] (1 kHz: the worst case).
 const CONTROL_PERIOD_S: f64 = 1e-3;
@@ -22,6 +22,13 @@ const LONG_RUN_S: f64 = 30.0;
 /// reference over the 30 s turn, in integrator tolerances [-] (measured
 /// 6.6e4; the default's is below 1).
 const ADAMS_ERROR_BOUND: f64 = 1e5;
+/// Largest error of the opt-in exponential Adams stepping against the same
+/// reference [-] (measured 554 with `exponential::JACOBIAN_PERIOD_S` = 0.5 s).
+const EXPONENTIAL_ERROR_BOUND: f64 = 1e3;
+/// How many times more accurate the exponential stepping must be than the
+/// plain Adams–Bashforth one (measured 119; the exact linear part is all
+/// that differs) [-].
+const EXPONENTIAL_GAIN: f64 = 50.0;
 /// Yaw-rate loop gain of the test's feedback [N m per rad/s] (the paper's P2).
 const YAW_RATE_GAIN: f64 = 50.0;
 /// Speed loop gain of the test's feedback [N m per m/s] (the paper's P1).
@@ -53,6 +60,16 @@ fn closed_loop(m: &Model, config: SimConfig, check_observation: bool) -> Trace {
 }
 
 fn closed_loop_for(m: &Model, config: SimConfig, check_observation: bool, run_s: f64) -> Trace {
+    closed_loop_at(m, config, check_observation, run_s, CONTROL_PERIOD_S)
+}
+
+fn closed_loop_at(
+    m: &Model,
+    config: SimConfig,
+    check_observation: bool,
+    run_s: f64,
+    period_s: f64,
+) -> Trace {
     let target = TrimTarget {
         speed: 15.0,
         yaw_rate: 0.075,
@@ -60,7 +77,7 @@ fn closed_loop_for(m: &Model, config: SimConfig, check_observation: bool, run_s:
     };
     let trim = solve(m, &target).expect("the paper's turn trims");
     let mut sim = Simulator::new(m, trim.state, config);
-    let ticks = (run_s / CONTROL_PERIOD_S).round() as usize;
+    let ticks = (run_s / period_s).round() as usize;
     let mut states = vec![*sim.state()];
     for k in 0..ticks {
         let obs = sim.observe();
@@ -75,8 +92,7 @@ fn closed_loop_for(m: &Model, config: SimConfig, check_observation: bool, run_s:
             // Counter-steering: more yaw rate wants less steering torque.
             tau_steer: trim.inputs.tau_steer - YAW_RATE_GAIN * yaw_error,
         };
-        sim.advance(&u, CONTROL_PERIOD_S)
-            .expect("the loop holds the turn");
+        sim.advance(&u, period_s).expect("the loop holds the turn");
         states.push(*sim.state());
     }
     let (steps, evaluations) = sim.work();
@@ -225,8 +241,14 @@ fn absurdly_stiff_tires_end_in_step_failure_not_a_crawl() {
 /// trajectory the extrapolation cannot follow), which is why it is not the
 /// default. It must hand out the observation a fresh evaluation gives and
 /// spend about one evaluation per tick.
+/// The opt-in exponential Adams stepping (one right-hand side per tick, the
+/// linear part exact) is held to [`EXPONENTIAL_ERROR_BOUND`] and must beat
+/// Adams–Bashforth by [`EXPONENTIAL_GAIN`].
 /// Catches: the default's error control loosened; a history not corrected
-/// for the new inputs or wrong weights (errors of order one in the rates).
+/// for the new inputs or wrong weights (errors of order one in the rates);
+/// a wrong or dropped linear part of the exponential step (it falls back to
+/// the Adams–Bashforth error) or an error estimate that refuses its steps
+/// (the evaluation count).
 #[test]
 fn thirty_second_turn_against_a_tight_reference_default_and_adams_bashforth() {
     let m = Model::new(&vehicle(), Options::default());
@@ -239,6 +261,11 @@ fn thirty_second_turn_against_a_tight_reference_default_and_adams_bashforth() {
         ..SimConfig::default()
     };
     let adams = closed_loop_for(&m, adams_config, true, LONG_RUN_S);
+    let exponential_config = SimConfig {
+        stepping: Stepping::ExponentialAdams,
+        ..SimConfig::default()
+    };
+    let exponential = closed_loop_for(&m, exponential_config, true, LONG_RUN_S);
     let default = closed_loop_for(&m, SimConfig::default(), false, LONG_RUN_S);
     let tight_config = SimConfig {
         integrator: Integrator::DormandPrince {
@@ -251,11 +278,26 @@ fn thirty_second_turn_against_a_tight_reference_default_and_adams_bashforth() {
     let tight = closed_loop_for(&m, tight_config, false, LONG_RUN_S);
     let err_adams = worst(&adams, &tight, rtol, atol);
     let err_default = worst(&default, &tight, rtol, atol);
+    let err_exponential = worst(&exponential, &tight, rtol, atol);
     let ticks = adams.states.len() as u64 - 1;
     eprintln!(
-        "vs tight over {LONG_RUN_S} s: adams {err_adams:.3e}, default {err_default:.3e} \
-         tolerances; evaluations adams {} default {} over {ticks} ticks",
-        adams.evaluations, default.evaluations
+        "vs tight over {LONG_RUN_S} s: adams {err_adams:.3e}, exponential {err_exponential:.3e}, \
+         default {err_default:.3e} tolerances; evaluations adams {} exponential {} default {} \
+         over {ticks} ticks",
+        adams.evaluations, exponential.evaluations, default.evaluations
+    );
+    assert!(
+        err_exponential <= EXPONENTIAL_ERROR_BOUND,
+        "exponential error {err_exponential} tolerances"
+    );
+    assert!(
+        err_exponential * EXPONENTIAL_GAIN <= err_adams,
+        "exponential {err_exponential} vs adams {err_adams} tolerances"
+    );
+    assert!(
+        exponential.evaluations <= ticks + 10 * exponential::ORDER as u64,
+        "{} evaluations over {ticks} ticks",
+        exponential.evaluations
     );
     assert!(err_default <= 1.0, "default error {err_default} tolerances");
     assert!(
