@@ -29,6 +29,20 @@ const EXPONENTIAL_ERROR_BOUND: f64 = 1e3;
 /// plain Adams–Bashforth one (measured 119; the exact linear part is all
 /// that differs) [-].
 const EXPONENTIAL_GAIN: f64 = 50.0;
+/// Length of the steering-pulse transient [s].
+const TRANSIENT_S: f64 = 3.0;
+/// Steering-torque pulse of the transient [N m] and its length [s].
+const PULSE_NM: f64 = 50.0;
+const PULSE_S: f64 = 0.3;
+/// Roll-rate feedback of the transient's rider [N m per rad/s].
+const ROLL_RATE_GAIN: f64 = 5.0;
+/// Largest error of the exponential stepping over the transient, in
+/// integrator tolerances (measured 2.2e4) [-].
+const TRANSIENT_ERROR_BOUND: f64 = 5e4;
+/// How many times more accurate than AB3 it must be there (measured 14) [-].
+const TRANSIENT_GAIN: f64 = 5.0;
+/// The pulse must lean the machine at least this far [rad].
+const MIN_PEAK_ROLL_RAD: f64 = 0.4;
 /// Yaw-rate loop gain of the test's feedback [N m per rad/s] (the paper's P2).
 const YAW_RATE_GAIN: f64 = 50.0;
 /// Speed loop gain of the test's feedback [N m per m/s] (the paper's P1).
@@ -308,5 +322,94 @@ fn thirty_second_turn_against_a_tight_reference_default_and_adams_bashforth() {
         adams.evaluations <= ticks + 10 * multistep::ORDER as u64,
         "{} evaluations over {ticks} ticks",
         adams.evaluations
+    );
+}
+
+/// Transient of the major-steer-torque kind, at 1 kHz: a 15 m/s straight
+/// run hit by a steering-torque pulse ([`PULSE_NM`] for [`PULSE_S`]) that
+/// lays the machine over and lets it weave, with the inputs changing every
+/// tick through a steer damper-like feedback. Reference: the default path
+/// at a 10⁴ times tighter tolerance. Catches an exponential step that goes
+/// unstable or drifts when the state (and so J(x)) moves far from where A
+/// was taken: its error must stay within [`TRANSIENT_ERROR_BOUND`] and
+/// below Adams–Bashforth's by [`TRANSIENT_GAIN`]. (Far from A the kink
+/// error grows: measured 2.2e4 tolerances against AB3's 3.1e5 and the
+/// default's 0.035.)
+#[test]
+fn exponential_adams_follows_a_large_transient() {
+    let m = Model::new(&vehicle(), Options::default());
+    let (rtol, atol) = (1e-8, 1e-9);
+    let run = |config: SimConfig| {
+        let mut sim = Simulator::new(&m, m.straight_running(15.0), config);
+        let mut states = vec![*sim.state()];
+        let ticks = (TRANSIENT_S / CONTROL_PERIOD_S).round() as usize;
+        for k in 0..ticks {
+            let obs = sim.observe();
+            let t = k as f64 * CONTROL_PERIOD_S;
+            let pulse = if t < PULSE_S { PULSE_NM } else { 0.0 };
+            let u = Inputs {
+                tau_rear: SPEED_GAIN * (15.0 - obs.speed),
+                tau_front: 0.0,
+                tau_steer: pulse - ROLL_RATE_GAIN * obs.roll_rate,
+            };
+            sim.advance(&u, CONTROL_PERIOD_S)
+                .expect("the transient runs");
+            states.push(*sim.state());
+        }
+        let (steps, evaluations) = sim.work();
+        (
+            Trace {
+                states,
+                steps,
+                evaluations,
+            },
+            sim.state().q[PHI],
+        )
+    };
+    let (tight, roll) = run(SimConfig {
+        integrator: Integrator::DormandPrince {
+            rtol: rtol * 1e-4,
+            atol: atol * 1e-4,
+            max_step_s: 0.01,
+        },
+        ..SimConfig::default()
+    });
+    let (exponential, _) = run(SimConfig {
+        stepping: Stepping::ExponentialAdams,
+        ..SimConfig::default()
+    });
+    let (default, _) = run(SimConfig::default());
+    let (adams, _) = run(SimConfig {
+        stepping: Stepping::AdamsBashforth,
+        ..SimConfig::default()
+    });
+    let err_adams = worst(&adams, &tight, rtol, atol);
+    eprintln!(
+        "transient: adams {err_adams:.3e} tolerances, {} evaluations",
+        adams.evaluations
+    );
+    let err = worst(&exponential, &tight, rtol, atol);
+    let err_default = worst(&default, &tight, rtol, atol);
+    let peak_roll = tight
+        .states
+        .iter()
+        .map(|s| s.q[PHI].abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "transient: peak roll {peak_roll:.3} rad, final {roll:.3} rad; exponential {err:.3e}, \
+         default {err_default:.3e} tolerances; evaluations {} vs {} (steps {})",
+        exponential.evaluations, default.evaluations, exponential.steps
+    );
+    assert!(
+        peak_roll > MIN_PEAK_ROLL_RAD,
+        "the pulse must lay the machine over"
+    );
+    assert!(
+        err <= TRANSIENT_ERROR_BOUND,
+        "exponential error {err} tolerances"
+    );
+    assert!(
+        err * TRANSIENT_GAIN <= err_adams,
+        "exponential {err} vs adams {err_adams} tolerances"
     );
 }
