@@ -4,9 +4,10 @@
 use std::time::Instant;
 
 use crate::observation::Observation;
+use crate::plant::Inputs;
 use serde::{Deserialize, Serialize};
 use symbolic::balance::{self, Balance};
-use symbolic::{Inputs, Model, State};
+use symbolic::{Model, State};
 
 use crate::plant::controls::Controls;
 use crate::plant::{Plant, RunFailure};
@@ -200,7 +201,7 @@ pub fn balances(model: &Model, samples: &[Sample]) -> Vec<Option<Balance>> {
         .iter()
         .map(|s| {
             s.state
-                .map(|state| balance::evaluate(model, &state, &s.inputs))
+                .map(|state| balance::evaluate(model, &state, &s.inputs.into()))
         })
         .collect()
 }

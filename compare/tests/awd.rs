@@ -10,10 +10,10 @@ use compare::analysis::awd::{
     PeakSlip, SlipEnergy, SweepPoint, findings, handling_ratio, mean_curvature, peak_rear_slip,
     slip_energy, slip_power_w,
 };
+use compare::plant::Inputs;
 use compare::scenario::sweep::SweepManoeuvre;
 use compare::suite::Entry;
 use compare::{ManoeuvreError, Sample};
-use symbolic::Inputs;
 
 /// A run at `speed` [m/s] and `yaw_rate` [rad/s], every 0.5 s over 0-4 s,
 /// each sample adjusted by `f`.

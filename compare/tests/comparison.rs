@@ -8,7 +8,7 @@ use compare::Sample;
 use compare::analysis::comparison::{
     ComparisonError, Trace, common_time_base, compare, signal_error, wrap_angle,
 };
-use symbolic::Inputs;
+use compare::plant::Inputs;
 
 /// A run of `n` samples every `dt` seconds from `t0`, each built by `f(t, k)`.
 fn run(n: usize, t0: f64, dt: f64, f: impl Fn(f64, usize, &mut Sample)) -> Vec<Sample> {

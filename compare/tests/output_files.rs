@@ -3,12 +3,12 @@
 mod common;
 
 use common::{Scratch, observation};
+use compare::plant::Inputs;
 use compare::report::output::{
     self, BALANCE_COLUMNS, OutputError, SUMMARY_FILE, TIMESERIES_FILE, timeseries_csv,
     timeseries_header,
 };
 use compare::run::Sample;
-use symbolic::Inputs;
 use symbolic::balance::Balance;
 
 /// The columns every consumer relies on, in order.

@@ -56,7 +56,7 @@ fn samples_hold_the_inputs_of_the_interval_before_them() {
     let m = manoeuvre(OPEN_LOOP);
     let r = run::run(&mut ToyPlant::new(10.0), &m, 0.0);
     // t = 0: nothing applied yet.
-    assert_eq!(r.samples[0].inputs, symbolic::Inputs::default());
+    assert_eq!(r.samples[0].inputs, compare::plant::Inputs::default());
     // Sample at 0.5 s: inputs computed at the tick 0.499 s.
     let s = &r.samples[50];
     let t_prev = 499.0 / 1000.0;

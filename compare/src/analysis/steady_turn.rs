@@ -440,8 +440,9 @@ pub fn summary_table(s: &SteadyTurnSummary) -> String {
 mod tests {
     use super::*;
     use crate::observation::{Observation, WheelSignals};
+    use crate::plant::Inputs;
     use crate::run::RunSummary;
-    use symbolic::{Inputs, State};
+    use symbolic::State;
 
     fn sample(t: f64, speed: f64, yaw_rate: f64) -> Sample {
         let w = WheelSignals::default();

@@ -2,7 +2,7 @@
 //! the total drive torque split between the wheels.
 
 use crate::observation::Observation;
-use symbolic::Inputs;
+use crate::plant::Inputs;
 
 use crate::scenario::manoeuvre::{Manoeuvre, OpenLoop};
 use crate::scenario::profile::Profile;

@@ -12,8 +12,19 @@ pub mod symbolic_plant;
 
 pub use crate::observation::{Observation, WheelSignals};
 use serde::{Deserialize, Serialize};
-pub use symbolic::Inputs;
 use symbolic::State;
+
+/// The three torques a run holds over one control tick: the plants'
+/// common input, converted by each adapter to its model's own.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// τwr: rear wheel drive torque, positive driving forward [N m].
+    pub tau_rear: f64,
+    /// τwf: front wheel drive torque, positive driving forward [N m].
+    pub tau_front: f64,
+    /// τ: rider's steering torque on the handlebar, positive steering right [N m].
+    pub tau_steer: f64,
+}
 
 /// Why a plant could not advance: its status word, when, and why.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, thiserror::Error)]

@@ -1,10 +1,11 @@
 //! The symbolic model as a [`Plant`]: the paper's Lagrangian model
 //! integrated by `symbolic::sim`, started from a manoeuvre's running start.
 
+use crate::plant::Inputs;
 use symbolic::coords::{DELTA, PHI, PSI};
 use symbolic::sim::{Failure, SimConfig, Simulator};
 use symbolic::trim::{TrimTarget, solve};
-use symbolic::{Inputs, Model, State};
+use symbolic::{Model, State};
 
 use crate::observation::Observation;
 use crate::plant::{Plant, RunFailure};
@@ -26,13 +27,23 @@ impl From<Failure> for RunFailure {
     }
 }
 
+impl From<Inputs> for symbolic::Inputs {
+    fn from(u: Inputs) -> Self {
+        symbolic::Inputs {
+            tau_rear: u.tau_rear,
+            tau_front: u.tau_front,
+            tau_steer: u.tau_steer,
+        }
+    }
+}
+
 impl Plant for Simulator<'_> {
     fn observe(&self) -> Observation {
         Simulator::observe(self).into()
     }
 
     fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {
-        Simulator::advance(self, inputs, dt).map_err(RunFailure::from)
+        Simulator::advance(self, &(*inputs).into(), dt).map_err(RunFailure::from)
     }
 
     fn symbolic_state(&self) -> Option<State> {

@@ -197,7 +197,7 @@ impl Suite {
                 .iter()
                 .map(|s| {
                     s.state
-                        .map(|st| balance::detail(&job_model, &st, &s.inputs))
+                        .map(|st| balance::detail(&job_model, &st, &s.inputs.into()))
                 })
                 .collect();
             JobRun {

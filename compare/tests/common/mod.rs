@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
+use compare::plant::Inputs;
 use compare::{Observation, WheelSignals};
 use compare::{Plant, RunFailure};
-use symbolic::Inputs;
 
 /// The repository root (the workspace directory).
 pub fn repo_root() -> PathBuf {
