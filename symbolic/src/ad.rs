@@ -20,7 +20,7 @@ use vehicle::Scalar;
 use crate::coords::{DELTA, N_DOF, PHI, PSI};
 use crate::energy::{kinetic, kinetic_form, potential};
 use crate::forces::{self, Contact};
-use crate::kinematics::{pose, rates};
+use crate::kinematics::{pitch_start, pose_from, rates};
 use crate::model::ForceModel;
 use crate::types::{Evaluation, Rates, Rhs};
 use crate::{Inputs, Model};
@@ -31,19 +31,33 @@ const SEEDED: [usize; 3] = [PSI, PHI, DELTA];
 /// M, the Lagrangian terms and the kinematics at (q, q̇) by dual-number
 /// passes over the scalar-generic T and V (the reference evaluation).
 pub fn evaluate_ad<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evaluation<S> {
+    evaluate_ad_from(m, q, qd, pitch_start(m, q).map(S::from))
+}
+
+/// [`evaluate_ad`] with the converged f64 pitch μ0 of the pitch constraint
+/// given (`None` without the constraint; see [`pose_from`]). Every pose pass
+/// starts its pitch refinement from it: the dual passes share the real
+/// parts of φ and δ, so this is the μ0 each would have solved for.
+pub fn evaluate_ad_from<S: Scalar>(
+    m: &Model,
+    q: &[S; N_DOF],
+    qd: &[S; N_DOF],
+    mu0: Option<S>,
+) -> Evaluation<S> {
+    let mu0 = mu0.map(Dual::from_re);
     // ∂T/∂q and ∂V/∂q: one dual pass per seeded coordinate.
     let mut lagrange = [S::zero(); N_DOF];
     let qd_const = qd.map(Dual::from_re);
     for &i in SEEDED.iter() {
         let mut qs: [Dual<S>; N_DOF] = q.map(Dual::from_re);
         qs[i] = Dual::new(q[i], S::one());
-        let pd = pose(m, &qs);
+        let pd = pose_from(m, &qs, mu0);
         let rd = rates(m, &pd, &qd_const);
         lagrange[i] = kinetic(m, &rd).eps - potential(m, &pd).eps;
     }
     // p = B(q̇, ei) along the motion q + ε q̇: the ε part is (∂p/∂q) q̇.
     let qt: [Dual<S>; N_DOF] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
-    let pt = pose(m, &qt);
+    let pt = pose_from(m, &qt, mu0);
     let rt = rates(m, &pt, &qd.map(Dual::from_re));
     let ut: [Rates<Dual<S>>; N_DOF] = std::array::from_fn(|j| {
         let mut e = [Dual::from_re(S::zero()); N_DOF];

@@ -9,13 +9,15 @@ use std::any::Any;
 
 use vehicle::Scalar;
 
-use crate::coords::N_DOF;
+use crate::codegen::Family;
+use crate::coords::{DELTA, N_DOF, PHI};
 use crate::forces::{self, Contact};
 use crate::model::Evaluator;
-use crate::{Inputs, Model, codegen, generated};
+use crate::{Inputs, Model, codegen, generated, pitch};
 
 pub use crate::ad::{
-    evaluate_ad, generalized_forces, passive_forces, rhs_from_evaluation, solve_spd,
+    evaluate_ad, evaluate_ad_from, generalized_forces, passive_forces, rhs_from_evaluation,
+    solve_spd,
 };
 pub use crate::types::{Evaluation, Rhs};
 
@@ -32,7 +34,9 @@ pub fn evaluate<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF]) -> Evalua
 }
 
 /// The generated evaluation, if `S` is `f64` and the model's structure is
-/// the generated one.
+/// the generated one. For the toroidal family the f64 Newton's pitch μ0
+/// ([`pitch::start`], NaN when it fails, as on the AD path) is solved
+/// first and passed as the last input.
 fn evaluate_generated<S: Scalar>(
     m: &Model,
     q: &[S; N_DOF],
@@ -41,13 +45,35 @@ fn evaluate_generated<S: Scalar>(
     let q = (q as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
     let qd = (qd as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
     let k = m.generated_params()?;
-    let x: [f64; 2 * N_DOF] = std::array::from_fn(|i| if i < N_DOF { q[i] } else { qd[i - N_DOF] });
     let mut slot: Option<Evaluation<S>> = None;
     let out = (&mut slot as &mut dyn Any).downcast_mut::<Option<Evaluation<f64>>>()?;
     let mut ev = Evaluation::default();
-    generated::thin::evaluate(k, &x, &mut ev);
+    match Family::of(m)? {
+        Family::Thin => generated::thin::evaluate(k.try_into().ok()?, &concat([q, qd]), &mut ev),
+        Family::Toroidal => generated::toroidal::evaluate(
+            k.try_into().ok()?,
+            &concat([q, qd, &[pitch::start(m, q[PHI], q[DELTA])]]),
+            &mut ev,
+        ),
+    }
     *out = Some(ev);
     slot
+}
+
+/// The inputs of a generated function: the blocks one after the other (their
+/// lengths add up to N).
+fn concat<const N: usize, const B: usize>(blocks: [&[f64]; B]) -> [f64; N] {
+    let mut x = [0.0; N];
+    let mut i = 0;
+    for b in blocks {
+        x[i..i + b.len()].copy_from_slice(b);
+        i += b.len();
+    }
+    assert_eq!(
+        i, N,
+        "the input blocks fill the generated function's inputs"
+    );
+    x
 }
 
 /// Accelerations q̈ and the contacts at (q, q̇) under inputs u.
@@ -66,9 +92,10 @@ pub fn accelerations<S: Scalar>(
 }
 
 /// [`accelerations`] reduced to [`Rhs`]. With the generated evaluation, by
-/// the generated right-hand side (`generated::thin_rhs`: M, the Lagrangian
-/// terms, the tire forces and the Cholesky solve in one straight line, the
-/// inputs' generalized forces entering as an argument).
+/// the generated right-hand side (`generated::thin_rhs` or
+/// `toroidal_rhs`: M, the Lagrangian terms, the tire forces and the
+/// Cholesky solve in one straight line, the inputs' generalized forces
+/// entering as an argument).
 pub fn rhs<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF], u: &Inputs) -> Rhs<S> {
     let qi = forces::inputs(m, qd, u);
     if m.options.evaluation == Evaluator::Generated
@@ -92,7 +119,7 @@ pub fn rhs_with_input_forces<S: Scalar>(
 }
 
 /// The generated right-hand side, if `S` is `f64` and the model's structure
-/// is the generated one.
+/// is the generated one (μ0 as in [`evaluate_generated`]).
 fn rhs_generated<S: Scalar>(
     m: &Model,
     q: &[S; N_DOF],
@@ -103,15 +130,19 @@ fn rhs_generated<S: Scalar>(
     let qd = (qd as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
     let qi = (qi as &dyn Any).downcast_ref::<[f64; N_DOF]>()?;
     let k = m.generated_rhs_params()?;
-    let x: [f64; 3 * N_DOF] = std::array::from_fn(|i| match i / N_DOF {
-        0 => q[i],
-        1 => qd[i - N_DOF],
-        _ => qi[i - 2 * N_DOF],
-    });
     let mut slot: Option<Rhs<S>> = None;
     let out = (&mut slot as &mut dyn Any).downcast_mut::<Option<Rhs<f64>>>()?;
     let mut r = codegen::fields::zero_rhs();
-    generated::thin_rhs::evaluate(k, &x, &mut r);
+    match Family::of(m)? {
+        Family::Thin => {
+            generated::thin_rhs::evaluate(k.try_into().ok()?, &concat([q, qd, qi]), &mut r)
+        }
+        Family::Toroidal => generated::toroidal_rhs::evaluate(
+            k.try_into().ok()?,
+            &concat([q, qd, qi, &[pitch::start(m, q[PHI], q[DELTA])]]),
+            &mut r,
+        ),
+    }
     *out = Some(r);
     slot
 }
@@ -127,7 +158,7 @@ impl Model {
 
     /// Parameters of the generated evaluation, `None` if it does not cover
     /// this model (recorded on the first call).
-    pub(crate) fn generated_params(&self) -> Option<&[f64; generated::thin::N_PARAMS]> {
+    pub(crate) fn generated_params(&self) -> Option<&[f64]> {
         self.generated
             .evaluation
             .get_or_init(|| codegen::params(self))
@@ -136,7 +167,7 @@ impl Model {
 
     /// Parameters of the generated right-hand side, `None` if it does not
     /// cover this model (recorded on the first call).
-    pub(crate) fn generated_rhs_params(&self) -> Option<&[f64; generated::thin_rhs::N_PARAMS]> {
+    pub(crate) fn generated_rhs_params(&self) -> Option<&[f64]> {
         self.generated
             .rhs
             .get_or_init(|| codegen::rhs_params(self))

@@ -32,12 +32,26 @@ pub use crate::torus::down;
 /// spins are cyclic by construction). Torus tires and the pitch constraint
 /// per the options ([`crate::torus`], [`crate::pitch`]).
 pub fn pose<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Pose<S> {
+    pose_from(m, q, pitch_start(m, q).map(S::from))
+}
+
+/// The f64 Newton's pitch μ0 at the real parts of q [rad]
+/// ([`pitch::start`]) with the pitch constraint, `None` without.
+pub fn pitch_start<S: Scalar>(m: &Model, q: &[S; N_DOF]) -> Option<f64> {
+    match m.options.front_contact {
+        FrontContact::Free => None,
+        FrontContact::Exact => Some(pitch::start(m, q[PHI].re(), q[DELTA].re())),
+    }
+}
+
+/// [`pose`] with the converged f64 pitch `mu0` given (in the scalar):
+/// `Some` holds the front contact on the road by [`pitch::refine`] from it,
+/// `None` is the no-pitch machine. The seam the generator records the
+/// toroidal model through, `mu0` an input ([`crate::codegen`]).
+pub fn pose_from<S: Scalar>(m: &Model, q: &[S; N_DOF], mu0: Option<S>) -> Pose<S> {
     let g = &m.vehicle.geometry;
     let (sp, cp_) = q[PSI].sin_cos();
-    let pitch = match m.options.front_contact {
-        FrontContact::Free => None,
-        FrontContact::Exact => Some(pitch::pitch(m, q[PHI], q[DELTA])),
-    };
+    let pitch = mu0.map(|mu0| pitch::refine(m, q[PHI], q[DELTA], mu0));
     let pl = torus::placement(m, q[PHI], q[DELTA], pitch.map(|p| p.mu));
     let (r2, r3, r4, t) = (pl.r2, pl.r3, pl.r4, pl.t);
     let gr = t + r2 * Vector3::new(0.0, 0.0, -g.h).map(S::from);

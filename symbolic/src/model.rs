@@ -6,7 +6,6 @@ use serde::{Deserialize, Serialize};
 use vehicle::{Axle, Vehicle};
 
 use crate::coords::{N_DOF, State, THETA_F, THETA_R, X};
-use crate::generated::{thin, thin_rhs};
 
 /// How the tire forces and moments enter the equations of motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -64,8 +63,9 @@ pub enum FrontContact {
 #[serde(rename_all = "snake_case")]
 pub enum Evaluator {
     /// The generated straight-line code ([`crate::generated`]) where it
-    /// covers the model (thin discs, no pitch constraint, a vehicle whose
-    /// recording has the generated structure), the AD passes elsewhere. It
+    /// covers the model (thin discs without the pitch constraint, or
+    /// [`Options::toroidal`]; a vehicle whose recording has the generated
+    /// structure), the AD passes elsewhere. It
     /// agrees with `Ad` to 1e-12 (test `generated`) and is the faster.
     #[default]
     Generated,
@@ -170,8 +170,8 @@ pub struct Model {
 /// whatever its state.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct GeneratedParams {
-    pub(crate) evaluation: OnceLock<Option<Box<[f64; thin::N_PARAMS]>>>,
-    pub(crate) rhs: OnceLock<Option<Box<[f64; thin_rhs::N_PARAMS]>>>,
+    pub(crate) evaluation: OnceLock<Option<Box<[f64]>>>,
+    pub(crate) rhs: OnceLock<Option<Box<[f64]>>>,
 }
 
 impl PartialEq for GeneratedParams {

@@ -88,12 +88,26 @@ pub fn solve(m: &Model, phi: f64, delta: f64) -> Result<f64, PitchError> {
     Err(fail(MAX_ITERATIONS, gap_and_slope(m, phi, delta, mu).0))
 }
 
-/// μ and its partials in the scalar of φ, δ; NaN (caught downstream as a
-/// non-finite state) when [`solve`] fails.
+/// The f64 Newton's μ(φ, δ) [rad], NaN (caught downstream as a non-finite
+/// state) when [`solve`] fails: the starting point of [`refine`].
+pub fn start(m: &Model, phi: f64, delta: f64) -> f64 {
+    solve(m, phi, delta).unwrap_or(f64::NAN)
+}
+
+/// μ and its partials in the scalar of φ, δ: [`refine`] from [`start`] at
+/// their real parts.
 pub fn pitch<S: Scalar>(m: &Model, phi: S, delta: S) -> Pitch<S> {
-    let mu0 = solve(m, phi.re(), delta.re()).unwrap_or(f64::NAN);
+    refine(m, phi, delta, S::from(start(m, phi.re(), delta.re())))
+}
+
+/// μ and its partials in the scalar of φ, δ from the converged f64 pitch
+/// `mu0` (of [`start`], lifted into the scalar): [`REFINE_STEPS`] Newton
+/// steps, then the implicit-function partials. Straight-line in the scalar
+/// (no branch on values), so the generator records it with `mu0` as an
+/// input ([`crate::codegen`]).
+pub fn refine<S: Scalar>(m: &Model, phi: S, delta: S, mu0: S) -> Pitch<S> {
     let (pd, dd) = (Dual::from_re(phi), Dual::from_re(delta));
-    let mut mu = S::from(mu0);
+    let mut mu = mu0;
     for _ in 0..REFINE_STEPS {
         let g = front_gap(m, pd, dd, Dual::new(mu, S::one()));
         mu -= g.re / g.eps;

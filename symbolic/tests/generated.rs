@@ -3,15 +3,16 @@
 //! dual-number (AD) reference at 1,000 random states.
 //!
 //! `AWD_REGENERATE=1 cargo test -p symbolic --test generated` rewrites the
-//! folders `src/generated/thin/` and `thin_rhs/` after a change to the model
-//! code; every file they hold is shorter than 600 lines.
+//! folders `src/generated/thin/`, `thin_rhs/`, `toroidal/` and
+//! `toroidal_rhs/` after a change to the model code; every file they hold is
+//! shorter than 600 lines.
 
 mod common;
 
 use common::{Rng, model, vehicle};
 use symbolic::codegen::{self, fields};
 use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, state_derivative};
-use symbolic::{Evaluator, Inputs, Model, Options, TireShape};
+use symbolic::{Evaluator, FrontContact, Inputs, Model, Options, TireShape};
 
 /// Folder of the generated thin-disc evaluation.
 const THIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin");
@@ -25,6 +26,18 @@ const THIN_RHS_WHAT: &str = "Thin-disc tires, no pitch constraint, default optio
 /// What the evaluation files hold.
 const THIN_WHAT: &str = "Thin-disc tires, no pitch constraint: M(q), the Lagrangian terms, \
      T, V, p and the contact kinematics of dynamics::evaluate_ad.";
+/// Folder of the generated toroidal evaluation.
+const TOROIDAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/toroidal");
+/// What the toroidal evaluation files hold.
+const TOROIDAL_WHAT: &str = "Torus tires, pitch constraint (Options::toroidal()): M(q), the \
+     Lagrangian terms, T, V, p and the contact kinematics of dynamics::evaluate_ad_from at \
+     x = (q, q̇, μ0), μ0 the f64 Newton's pitch (pitch::start) that pitch::refine starts from.";
+/// Folder of the generated toroidal right-hand side.
+const TOROIDAL_RHS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/toroidal_rhs");
+/// What the toroidal right-hand-side files hold.
+const TOROIDAL_RHS_WHAT: &str = "Torus tires, pitch constraint (Options::toroidal()): \
+     dynamics::rhs_with_input_forces (q̈ by Cholesky, the contacts, M, v_A) at \
+     x = (q, q̇, Q_inputs, μ0), μ0 the f64 Newton's pitch (pitch::start).";
 /// Longest file the generator may write [lines].
 const MAX_FILE_LINES: usize = 600;
 /// Random states of the equality test.
@@ -46,16 +59,34 @@ fn with(m: &Model, evaluation: Evaluator) -> Model {
 
 #[test]
 fn checked_in_files_are_what_the_generator_writes() {
-    let m = model(Options::default());
-    let (ev, rhs) = (codegen::record(&m), codegen::record_rhs(&m));
+    let (evaluation, rhs) = ("crate::types::Evaluation<f64>", "crate::types::Rhs<f64>");
+    let (thin, toroidal) = (model(Options::default()), model(Options::toroidal()));
     for (dir, files) in [
         (
             THIN,
-            codegen::emit(&ev, "crate::types::Evaluation<f64>", THIN_WHAT, REGENERATE),
+            codegen::emit(&codegen::record(&thin), evaluation, THIN_WHAT, REGENERATE),
         ),
         (
             THIN_RHS,
-            codegen::emit(&rhs, "crate::types::Rhs<f64>", THIN_RHS_WHAT, REGENERATE),
+            codegen::emit(&codegen::record_rhs(&thin), rhs, THIN_RHS_WHAT, REGENERATE),
+        ),
+        (
+            TOROIDAL,
+            codegen::emit(
+                &codegen::record(&toroidal),
+                evaluation,
+                TOROIDAL_WHAT,
+                REGENERATE,
+            ),
+        ),
+        (
+            TOROIDAL_RHS,
+            codegen::emit(
+                &codegen::record_rhs(&toroidal),
+                rhs,
+                TOROIDAL_RHS_WHAT,
+                REGENERATE,
+            ),
         ),
     ] {
         let dir = std::path::Path::new(dir);
@@ -100,25 +131,35 @@ fn checked_in_files_are_what_the_generator_writes() {
 }
 
 #[test]
-fn the_default_model_runs_the_generated_code() {
-    let m = model(Options::default());
-    assert!(m.uses_generated_evaluation());
-    assert!(!with(&m, Evaluator::Ad).uses_generated_evaluation());
+fn the_default_and_the_toroidal_model_run_the_generated_code() {
+    for options in [Options::default(), Options::toroidal()] {
+        let m = model(options);
+        assert!(m.uses_generated_evaluation(), "{options:?}");
+        assert!(!with(&m, Evaluator::Ad).uses_generated_evaluation());
+    }
 }
 
 #[test]
 fn uncovered_models_fall_back_to_ad() {
-    // Toroidal tires (another recording) and gravity off (V = 0: another
-    // structure) are not the generated file's; they take the AD path.
+    // Toroidal tires without the pitch constraint and the pitch constraint
+    // on thin discs (no generated family), gravity off (V = 0: another
+    // structure) are not the generated files'; they take the AD path.
     for options in [
-        Options::toroidal(),
         Options {
             tire_shape: TireShape::Toroidal,
             ..Options::default()
         },
         Options {
+            front_contact: FrontContact::Exact,
+            ..Options::default()
+        },
+        Options {
             gravity: false,
             ..Options::default()
+        },
+        Options {
+            gravity: false,
+            ..Options::toroidal()
         },
     ] {
         let m = model(options);
@@ -196,4 +237,9 @@ fn close(g: &[f64], a: &[f64], what: &str) {
 #[test]
 fn generated_and_ad_agree_at_a_thousand_random_states() {
     agree(&model(Options::default()), STATES, 10);
+}
+
+#[test]
+fn generated_and_ad_agree_at_a_thousand_random_states_with_toroidal_tires() {
+    agree(&model(Options::toroidal()), STATES, 10);
 }

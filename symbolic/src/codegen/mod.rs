@@ -28,22 +28,57 @@ pub mod expr;
 pub mod fields;
 pub mod scalar;
 
-use crate::ad::{evaluate_ad, rhs_from_evaluation};
+use crate::ad::{evaluate_ad_from, rhs_from_evaluation};
 use crate::coords::N_DOF;
-use crate::generated::{thin, thin_rhs};
+use crate::generated::{thin, thin_rhs, toroidal, toroidal_rhs};
+use crate::kinematics::pitch_start;
 use crate::model::{FrontContact, Model, TireShape};
 pub use emit::{File, emit};
 use expr::Expr;
 pub use expr::Recording;
 
-/// Record the evaluation of model `m` with the inputs q (ids 0..7) and q̇
-/// (ids 7..14). The recording point q = q̇ = 0 only sets the values the
-/// nodes carry; the thin-disc kinematics has no branch on them.
+/// The option sets a generated folder pair covers (structure permitting).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// Thin discs, no pitch constraint: `generated/thin/`, `thin_rhs/`.
+    Thin,
+    /// Torus tires with the pitch constraint ([`crate::Options::toroidal`]):
+    /// `generated/toroidal/`, `toroidal_rhs/`, the f64 Newton's pitch μ0 the
+    /// last input.
+    Toroidal,
+}
+
+impl Family {
+    /// The family model `m`'s options belong to, if any.
+    pub fn of(m: &Model) -> Option<Self> {
+        match (m.options.tire_shape, m.options.front_contact) {
+            (TireShape::Thin, FrontContact::Free) => Some(Self::Thin),
+            (TireShape::Toroidal, FrontContact::Exact) => Some(Self::Toroidal),
+            _ => None,
+        }
+    }
+
+    /// Signatures of the family's generated evaluation and right-hand side.
+    fn signatures(self) -> (u64, u64) {
+        match self {
+            Self::Thin => (thin::SIGNATURE, thin_rhs::SIGNATURE),
+            Self::Toroidal => (toroidal::SIGNATURE, toroidal_rhs::SIGNATURE),
+        }
+    }
+}
+
+/// Record the evaluation of model `m` with the inputs q (ids 0..7), q̇
+/// (ids 7..14) and, with the pitch constraint, the f64 Newton's pitch μ0
+/// (id 14) from which [`crate::pitch::refine`] starts. The recording point
+/// q = q̇ = 0 (μ0 the pitch there) only sets the values the nodes carry; the
+/// kinematics has no branch on them (the value-dependent Newton iteration is
+/// what μ0 stands for: it runs in f64 before the generated code).
 pub fn record(m: &Model) -> Recording {
     expr::reset();
     let x = inputs::<{ 2 * N_DOF }>();
     let (q, qd) = (part(&x, 0), part(&x, 1));
-    let ev = evaluate_ad(m, &q, &qd);
+    let mu0 = pitch_input(m, &q, 2 * N_DOF);
+    let ev = evaluate_ad_from(m, &q, &qd, mu0);
     let mut outputs = Vec::new();
     fields::visit(&ev, &mut |name, e: Expr| outputs.push((name, e.id)));
     Recording {
@@ -55,12 +90,14 @@ pub fn record(m: &Model) -> Recording {
 /// Record the right-hand side [`crate::dynamics::rhs_with_input_forces`]
 /// of model `m`
 /// (evaluation, tire and drag forces, Cholesky solve) with the inputs q,
-/// q̇ and the inputs' generalized forces (ids 0..7, 7..14, 14..21).
+/// q̇ and the inputs' generalized forces (ids 0..7, 7..14, 14..21) and,
+/// with the pitch constraint, μ0 (id 21) as in [`record`].
 pub fn record_rhs(m: &Model) -> Recording {
     expr::reset();
     let x = inputs::<{ 3 * N_DOF }>();
     let (q, qd, qi) = (part(&x, 0), part(&x, 1), part(&x, 2));
-    let r = rhs_from_evaluation(m, &q, &evaluate_ad(m, &q, &qd), &qi);
+    let mu0 = pitch_input(m, &q, 3 * N_DOF);
+    let r = rhs_from_evaluation(m, &q, &evaluate_ad_from(m, &q, &qd, mu0), &qi);
     let mut outputs = Vec::new();
     fields::visit_rhs(&r, &mut |name, e: Expr| outputs.push((name, e.id)));
     Recording {
@@ -79,29 +116,35 @@ fn part<const N: usize>(x: &[Expr; N], j: usize) -> [Expr; N_DOF] {
     std::array::from_fn(|i| x[j * N_DOF + i])
 }
 
-/// Whether the options are those the generated thin-disc file covers
-/// (structure permitting): thin discs without the pitch constraint.
+/// With the pitch constraint, input `id` standing for μ0 (its value the
+/// f64 Newton's pitch at the recording point q); `None` without.
+fn pitch_input(m: &Model, q: &[Expr; N_DOF], id: usize) -> Option<Expr> {
+    pitch_start(m, q).map(|mu0| Expr::var(id as u32, mu0))
+}
+
+/// Whether the options are those a generated folder pair covers (structure
+/// permitting): thin discs without the pitch constraint, or torus tires with
+/// it.
 pub fn covers(m: &Model) -> bool {
-    m.options.tire_shape == TireShape::Thin && m.options.front_contact == FrontContact::Free
+    Family::of(m).is_some()
 }
 
-/// The parameters `k` of the generated thin-disc evaluation for model `m`,
+/// The parameters `k` of the generated evaluation of model `m`'s family,
 /// or `None` when its recording does not have the generated structure.
-pub fn params(m: &Model) -> Option<Box<[f64; thin::N_PARAMS]>> {
-    checked(covers(m).then(|| record(m))?, thin::SIGNATURE)
+pub fn params(m: &Model) -> Option<Box<[f64]>> {
+    let family = Family::of(m)?;
+    checked(record(m), family.signatures().0)
 }
 
-/// The parameters `k` of the generated thin-disc right-hand side for model
-/// `m`, or `None` when its recording does not have the generated structure.
-pub fn rhs_params(m: &Model) -> Option<Box<[f64; thin_rhs::N_PARAMS]>> {
-    checked(covers(m).then(|| record_rhs(m))?, thin_rhs::SIGNATURE)
+/// The parameters `k` of the generated right-hand side of model `m`'s
+/// family, or `None` when its recording does not have the generated
+/// structure.
+pub fn rhs_params(m: &Model) -> Option<Box<[f64]>> {
+    let family = Family::of(m)?;
+    checked(record_rhs(m), family.signatures().1)
 }
 
 /// The recording's parameters if its signature is `signature`.
-fn checked<const N: usize>(rec: Recording, signature: u64) -> Option<Box<[f64; N]>> {
-    if rec.signature() != signature {
-        return None;
-    }
-    let k: Box<[f64]> = rec.tape.consts.into_boxed_slice();
-    k.try_into().ok()
+fn checked(rec: Recording, signature: u64) -> Option<Box<[f64]>> {
+    (rec.signature() == signature).then(|| rec.tape.consts.into_boxed_slice())
 }

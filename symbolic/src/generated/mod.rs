@@ -3,3 +3,5 @@
 
 pub mod thin;
 pub mod thin_rhs;
+pub mod toroidal;
+pub mod toroidal_rhs;
