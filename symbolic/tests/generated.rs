@@ -11,7 +11,7 @@ mod common;
 
 use common::{Rng, model, vehicle};
 use symbolic::codegen::{self, fields};
-use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, state_derivative};
+use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, rhs_from_evaluation, state_derivative};
 use symbolic::{Evaluator, FrontContact, Inputs, Model, Options, TireShape};
 
 /// Folder of the generated thin-disc evaluation.
@@ -242,4 +242,62 @@ fn generated_and_ad_agree_at_a_thousand_random_states() {
 #[test]
 fn generated_and_ad_agree_at_a_thousand_random_states_with_toroidal_tires() {
     agree(&model(Options::toroidal()), STATES, 10);
+}
+
+/// Offset of the generated functions' μ0 input from the converged pitch in
+/// [`the_pitch_input_is_where_the_refinement_starts`] [rad] (the refine
+/// steps then run from an unconverged start; they still converge to
+/// round-off, the gap being nearly linear in μ).
+const MU0_OFFSET_RAD: f64 = 0.2;
+/// Random states of that test.
+const MU0_STATES: usize = 100;
+
+/// The generated toroidal functions start the pitch refinement from their
+/// μ0 input, as `evaluate_ad_from` does from its `mu0`: called directly
+/// with μ0 off the converged pitch they agree with the AD path started
+/// there, and with μ0 = NaN (the f64 Newton failed) they give NaN
+/// accelerations and pitch, as the AD path does (so the input is used, and
+/// a failed solve is still caught downstream as a non-finite state).
+#[test]
+fn the_pitch_input_is_where_the_refinement_starts() {
+    use symbolic::dynamics::evaluate_ad_from;
+    use symbolic::generated::{toroidal, toroidal_rhs};
+    use symbolic::pitch;
+
+    let m = with(&model(Options::toroidal()), Evaluator::Ad);
+    let k = codegen::params(&m).expect("the toroidal evaluation is generated");
+    let k_rhs = codegen::rhs_params(&m).expect("the toroidal RHS is generated");
+    let k: &[f64; toroidal::N_PARAMS] = k.as_ref().try_into().expect("parameter count");
+    let k_rhs: &[f64; toroidal_rhs::N_PARAMS] = k_rhs.as_ref().try_into().expect("parameter count");
+    let generated = |q: &[f64; 7], qd: &[f64; 7], qi: &[f64; 7], mu0: f64| {
+        let x = [&q[..], &qd[..], &[mu0]].concat();
+        let mut ev = Evaluation::default();
+        toroidal::evaluate(k, &x.try_into().expect("inputs"), &mut ev);
+        let x = [&q[..], &qd[..], &qi[..], &[mu0]].concat();
+        let mut r = fields::zero_rhs();
+        toroidal_rhs::evaluate(k_rhs, &x.try_into().expect("inputs"), &mut r);
+        (ev, r)
+    };
+    let mut rng = Rng(12);
+    for n in 0..MU0_STATES {
+        let (q, qd) = rng.state(ROLL_RAD, STEER_RAD);
+        let qi: [f64; 7] = std::array::from_fn(|_| rng.range(-TORQUE_NM, TORQUE_NM));
+        let mu0 = pitch::start(&m, q[3], q[4]) + MU0_OFFSET_RAD;
+        let (eg, rg) = generated(&q, &qd, &qi, mu0);
+        let ea = evaluate_ad_from(&m, &q, &qd, Some(mu0));
+        let (mut vg, mut va) = (Vec::new(), Vec::new());
+        fields::visit(&eg, &mut |_, x| vg.push(x));
+        fields::visit(&ea, &mut |_, x| va.push(x));
+        close(&vg, &va, &format!("evaluation from μ0 at state {n}"));
+        let ra = rhs_from_evaluation(&m, &q, &ea, &qi);
+        let (mut vg, mut va) = (Vec::new(), Vec::new());
+        fields::visit_rhs(&rg, &mut |_, x| vg.push(x));
+        fields::visit_rhs(&ra, &mut |_, x| va.push(x));
+        close(&vg, &va, &format!("right-hand side from μ0 at state {n}"));
+
+        let (eg, rg) = generated(&q, &qd, &qi, f64::NAN);
+        let ra = rhs_from_evaluation(&m, &q, &evaluate_ad_from(&m, &q, &qd, Some(f64::NAN)), &qi);
+        assert!(eg.pose.mu.is_nan() && rg.qdd.iter().all(|x| x.is_nan()));
+        assert!(ra.qdd.iter().all(|x| x.is_nan()));
+    }
 }

@@ -268,9 +268,12 @@ pub fn emit(rec: &Recording, out_type: &str, what: &str, regenerate: &str) -> Ve
     files
 }
 
-/// Names of the part modules, in order.
+/// Names of the part modules, in order; numbered with as many digits as
+/// the last one (`part01` … `part11`), so that their alphabetical order,
+/// which rustfmt gives the `mod` lines, is the order of evaluation.
 fn part_names(n: usize) -> impl Iterator<Item = String> {
-    (1..=n).map(|p| format!("part{p}"))
+    let width = n.to_string().len();
+    (1..=n).map(move |p| format!("part{p:0width$}"))
 }
 
 /// Nodes the outputs depend on.

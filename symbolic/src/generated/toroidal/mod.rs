@@ -3,17 +3,17 @@
 // Torus tires, pitch constraint (Options::toroidal()): M(q), the Lagrangian terms, T, V, p and the contact kinematics of dynamics::evaluate_ad_from at x = (q, q̇, μ0), μ0 the f64 Newton's pitch (pitch::start) that pitch::refine starts from.
 // 5151 operations, 36 parameters, 494 outputs, in 11 parts (518 values carried between them).
 
-mod part1;
+mod part01;
+mod part02;
+mod part03;
+mod part04;
+mod part05;
+mod part06;
+mod part07;
+mod part08;
+mod part09;
 mod part10;
 mod part11;
-mod part2;
-mod part3;
-mod part4;
-mod part5;
-mod part6;
-mod part7;
-mod part8;
-mod part9;
 pub mod sizes;
 
 use crate::types::Evaluation;
@@ -22,15 +22,15 @@ pub use sizes::{N_CARRIED, N_INPUTS, N_PARAMS, SIGNATURE};
 /// Every output at the inputs `x` with parameters `k`.
 pub fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut Evaluation<f64>) {
     let mut c = [0.0; N_CARRIED];
-    part1::evaluate(k, x, &mut c, out);
-    part2::evaluate(k, x, &mut c, out);
-    part3::evaluate(k, x, &mut c, out);
-    part4::evaluate(k, x, &mut c, out);
-    part5::evaluate(k, x, &mut c, out);
-    part6::evaluate(k, x, &mut c, out);
-    part7::evaluate(k, x, &mut c, out);
-    part8::evaluate(k, x, &mut c, out);
-    part9::evaluate(k, x, &mut c, out);
+    part01::evaluate(k, x, &mut c, out);
+    part02::evaluate(k, x, &mut c, out);
+    part03::evaluate(k, x, &mut c, out);
+    part04::evaluate(k, x, &mut c, out);
+    part05::evaluate(k, x, &mut c, out);
+    part06::evaluate(k, x, &mut c, out);
+    part07::evaluate(k, x, &mut c, out);
+    part08::evaluate(k, x, &mut c, out);
+    part09::evaluate(k, x, &mut c, out);
     part10::evaluate(k, x, &mut c, out);
     part11::evaluate(k, x, &mut c, out);
 }
