@@ -297,7 +297,15 @@ fn the_pitch_input_is_where_the_refinement_starts() {
 
         let (eg, rg) = generated(&q, &qd, &qi, f64::NAN);
         let ra = rhs_from_evaluation(&m, &q, &evaluate_ad_from(&m, &q, &qd, Some(f64::NAN)), &qi);
-        assert!(eg.pose.mu.is_nan() && rg.qdd.iter().all(|x| x.is_nan()));
-        assert!(ra.qdd.iter().all(|x| x.is_nan()));
+        assert!(
+            eg.pose.mu.is_nan() && rg.qdd.iter().all(|x| x.is_nan()),
+            "generated from μ0 = NaN at state {n}: pitch {}, q̈ {:?}",
+            eg.pose.mu,
+            rg.qdd
+        );
+        assert!(
+            ra.qdd.iter().all(|x| x.is_nan()),
+            "AD from μ0 = NaN at state {n}"
+        );
     }
 }
