@@ -1,7 +1,9 @@
 //! Timing of the symbolic model on a shared machine: one right-hand side
 //! and 30 s runs of the paper's steady turn (15 m/s, 0.075 rad/s) with the
 //! inputs updated at 100 Hz and 1 kHz by a proportional rider, each with
-//! the AD reference and the generated evaluation. Minimum over repetitions
+//! the AD reference and the generated evaluation, for the thin-disc model
+//! (the default options) and the toroidal one (`Options::toroidal()`, each
+//! trimmed for itself). Minimum over repetitions
 //! of both the wall time and this thread's CPU time (Linux
 //! `/proc/thread-self/schedstat`: the time the thread was on a core, which
 //! other sessions' load does not inflate by time slicing). Prints Markdown.
@@ -79,61 +81,71 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         env!("CARGO_MANIFEST_DIR"),
         "/../fixtures/vehicles/paper_awd.toml"
     ))?;
-    let model = |evaluation| {
-        Model::new(
-            &v,
-            Options {
-                evaluation,
-                ..Options::default()
-            },
-        )
-    };
     let target = TrimTarget {
         speed: 15.0,
         yaw_rate: 0.075,
         front_split: 0.0,
     };
-    let trim = solve(&model(Evaluator::Ad), &target)?;
-    let x: [f64; 14] = std::array::from_fn(|i| {
-        if i < 7 {
-            trim.state.q[i]
-        } else {
-            trim.state.qd[i - 7]
-        }
-    });
     println!(
-        "| evaluation | measure | wall (min of {REPEATS}) | CPU (min of {REPEATS}) | real-time factor (CPU) | RHS per control interval |"
+        "| tires | evaluation | measure | wall (min of {REPEATS}) | CPU (min of {REPEATS}) | real-time factor (CPU) | RHS per control interval |"
     );
-    println!("|---|---|---|---|---|---|");
-    for (name, evaluation) in [("AD", Evaluator::Ad), ("generated", Evaluator::Generated)] {
-        let m = model(evaluation);
-        let (w, c) = time(|| {
-            for _ in 0..RHS_CALLS {
-                black_box(state_derivative(&m, black_box(&x), black_box(&trim.inputs)));
+    println!("|---|---|---|---|---|---|---|");
+    for (tires, options) in [
+        ("thin", Options::default()),
+        ("toroidal", Options::toroidal()),
+    ] {
+        let model = |evaluation| {
+            Model::new(
+                &v,
+                Options {
+                    evaluation,
+                    ..options
+                },
+            )
+        };
+        let trim = solve(&model(Evaluator::Ad), &target)?;
+        let x: [f64; 14] = std::array::from_fn(|i| {
+            if i < 7 {
+                trim.state.q[i]
+            } else {
+                trim.state.qd[i - 7]
             }
         });
-        let n = RHS_CALLS as f64;
-        println!(
-            "| {name} | one RHS | {:.3} µs | {:.3} µs | | |",
-            w / n * 1e6,
-            c / n * 1e6
-        );
-        let mut steppings = vec![("", Stepping::Continuous)];
-        if evaluation == Evaluator::Generated {
-            steppings.push((", Adams–Bashforth (opt-in)", Stepping::AdamsBashforth));
-        }
-        for (label, stepping) in steppings {
-            for (rate, period) in [("100 Hz", 1e-2), ("1 kHz", 1e-3)] {
-                let mut evaluations = 0;
-                let (w, c) =
-                    time(|| evaluations = closed_loop(&m, &trim, &target, period, stepping));
-                println!(
-                    "| {name} | 30 s turn, inputs at {rate}{label} | {:.1} ms | {:.1} ms | {:.0}× | {:.1} |",
-                    w * 1e3,
-                    c * 1e3,
-                    RUN_S / c,
-                    evaluations as f64 * period / RUN_S
-                );
+        for (name, evaluation) in [("AD", Evaluator::Ad), ("generated", Evaluator::Generated)] {
+            let m = model(evaluation);
+            assert_eq!(
+                m.uses_generated_evaluation(),
+                evaluation == Evaluator::Generated,
+                "{tires} {name}: the evaluation timed is the one named"
+            );
+            let (w, c) = time(|| {
+                for _ in 0..RHS_CALLS {
+                    black_box(state_derivative(&m, black_box(&x), black_box(&trim.inputs)));
+                }
+            });
+            let n = RHS_CALLS as f64;
+            println!(
+                "| {tires} | {name} | one RHS | {:.3} µs | {:.3} µs | | |",
+                w / n * 1e6,
+                c / n * 1e6
+            );
+            let mut steppings = vec![("", Stepping::Continuous)];
+            if evaluation == Evaluator::Generated {
+                steppings.push((", Adams–Bashforth (opt-in)", Stepping::AdamsBashforth));
+            }
+            for (label, stepping) in steppings {
+                for (rate, period) in [("100 Hz", 1e-2), ("1 kHz", 1e-3)] {
+                    let mut evaluations = 0;
+                    let (w, c) =
+                        time(|| evaluations = closed_loop(&m, &trim, &target, period, stepping));
+                    println!(
+                        "| {tires} | {name} | 30 s turn, inputs at {rate}{label} | {:.1} ms | {:.1} ms | {:.0}× | {:.1} |",
+                        w * 1e3,
+                        c * 1e3,
+                        RUN_S / c,
+                        evaluations as f64 * period / RUN_S
+                    );
+                }
             }
         }
     }
