@@ -13,10 +13,11 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use symbolic::coords::{DELTA, PHI};
 use symbolic::dynamics::state_derivative;
 use symbolic::sim::{SimConfig, Simulator, Stepping};
 use symbolic::trim::{Trim, TrimTarget, solve};
-use symbolic::{Evaluator, Inputs, Model, Options};
+use symbolic::{Evaluator, FrontContact, Inputs, Model, Options, pitch};
 use vehicle::Vehicle;
 
 /// Right-hand sides per repetition [-].
@@ -129,6 +130,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 w / n * 1e6,
                 c / n * 1e6
             );
+            if options.front_contact == FrontContact::Exact && evaluation == Evaluator::Generated {
+                // The part of it that is not generated: the f64 Newton for μ0.
+                let (w, c) = time(|| {
+                    for _ in 0..RHS_CALLS {
+                        black_box(pitch::start(&m, black_box(x[PHI]), black_box(x[DELTA])));
+                    }
+                });
+                println!(
+                    "| {tires} | {name} | of which the f64 pitch Newton (`pitch::start`) | {:.3} µs | {:.3} µs | | |",
+                    w / n * 1e6,
+                    c / n * 1e6
+                );
+            }
             let mut steppings = vec![("", Stepping::Continuous)];
             if evaluation == Evaluator::Generated {
                 steppings.push((", Adams–Bashforth (opt-in)", Stepping::AdamsBashforth));
