@@ -9,7 +9,7 @@ use std::any::Any;
 
 use vehicle::Scalar;
 
-use crate::codegen::Family;
+use crate::codegen::{Family, RhsFamily};
 use crate::coords::{DELTA, N_DOF, PHI};
 use crate::forces::{self, Contact};
 use crate::model::Evaluator;
@@ -92,8 +92,8 @@ pub fn accelerations<S: Scalar>(
 }
 
 /// [`accelerations`] reduced to [`Rhs`]. With the generated evaluation, by
-/// the generated right-hand side (`generated::thin_rhs` or
-/// `toroidal_rhs`: M, the Lagrangian terms, the tire forces and the
+/// the generated right-hand side (`generated::thin_rhs`, `toroidal_rhs`
+/// or `toroidal_transfer_rhs`: M, the Lagrangian terms, the tire forces and the
 /// Cholesky solve in one straight line, the inputs' generalized forces
 /// entering as an argument).
 pub fn rhs<S: Scalar>(m: &Model, q: &[S; N_DOF], qd: &[S; N_DOF], u: &Inputs) -> Rhs<S> {
@@ -133,11 +133,16 @@ fn rhs_generated<S: Scalar>(
     let mut slot: Option<Rhs<S>> = None;
     let out = (&mut slot as &mut dyn Any).downcast_mut::<Option<Rhs<f64>>>()?;
     let mut r = codegen::fields::zero_rhs();
-    match Family::of(m)? {
-        Family::Thin => {
+    match RhsFamily::of(m)? {
+        RhsFamily::Thin => {
             generated::thin_rhs::evaluate(k.try_into().ok()?, &concat([q, qd, qi]), &mut r)
         }
-        Family::Toroidal => generated::toroidal_rhs::evaluate(
+        RhsFamily::Toroidal => generated::toroidal_rhs::evaluate(
+            k.try_into().ok()?,
+            &concat([q, qd, qi, &[pitch::start(m, q[PHI], q[DELTA])]]),
+            &mut r,
+        ),
+        RhsFamily::ToroidalTransfer => generated::toroidal_transfer_rhs::evaluate(
             k.try_into().ok()?,
             &concat([q, qd, qi, &[pitch::start(m, q[PHI], q[DELTA])]]),
             &mut r,

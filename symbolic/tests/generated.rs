@@ -12,7 +12,7 @@ mod common;
 use common::{Rng, model, vehicle};
 use symbolic::codegen::{self, fields};
 use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, rhs_from_evaluation, state_derivative};
-use symbolic::{Evaluator, FrontContact, Inputs, Model, Options, TireShape};
+use symbolic::{Evaluator, FrontContact, Inputs, LoadModel, Model, Options, TireShape};
 
 /// Folder of the generated thin-disc evaluation.
 const THIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin");
@@ -34,6 +34,23 @@ const TOROIDAL_WHAT: &str = "Torus tires, pitch constraint (Options::toroidal())
      x = (q, q̇, μ0), μ0 the f64 Newton's pitch (pitch::start) that pitch::refine starts from.";
 /// Folder of the generated toroidal right-hand side.
 const TOROIDAL_RHS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/toroidal_rhs");
+/// Folder of the generated toroidal right-hand side with the load transfer.
+const TOROIDAL_TRANSFER_RHS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/src/generated/toroidal_transfer_rhs"
+);
+/// What its files hold.
+const TOROIDAL_TRANSFER_RHS_WHAT: &str = "Torus tires, pitch constraint, quasi-static load \
+     transfer (Options::toroidal() with LoadModel::QuasiStaticTransfer, the comparison suite's \
+     symbolic_toroidal): dynamics::rhs_with_input_forces (q̈ by Cholesky, the contacts, M, v_A) \
+     at x = (q, q̇, Q_inputs, μ0), μ0 the f64 Newton's pitch (pitch::start).";
+/// The toroidal options with the quasi-static load transfer.
+fn toroidal_transfer() -> Options {
+    Options {
+        loads: LoadModel::QuasiStaticTransfer,
+        ..Options::toroidal()
+    }
+}
 /// What the toroidal right-hand-side files hold.
 const TOROIDAL_RHS_WHAT: &str = "Torus tires, pitch constraint (Options::toroidal()): \
      dynamics::rhs_with_input_forces (q̈ by Cholesky, the contacts, M, v_A) at \
@@ -61,6 +78,7 @@ fn with(m: &Model, evaluation: Evaluator) -> Model {
 fn checked_in_files_are_what_the_generator_writes() {
     let (evaluation, rhs) = ("crate::types::Evaluation<f64>", "crate::types::Rhs<f64>");
     let (thin, toroidal) = (model(Options::default()), model(Options::toroidal()));
+    let transfer = model(toroidal_transfer());
     for (dir, files) in [
         (
             THIN,
@@ -85,6 +103,15 @@ fn checked_in_files_are_what_the_generator_writes() {
                 &codegen::record_rhs(&toroidal),
                 rhs,
                 TOROIDAL_RHS_WHAT,
+                REGENERATE,
+            ),
+        ),
+        (
+            TOROIDAL_TRANSFER_RHS,
+            codegen::emit(
+                &codegen::record_rhs(&transfer),
+                rhs,
+                TOROIDAL_TRANSFER_RHS_WHAT,
                 REGENERATE,
             ),
         ),
@@ -131,8 +158,8 @@ fn checked_in_files_are_what_the_generator_writes() {
 }
 
 #[test]
-fn the_default_and_the_toroidal_model_run_the_generated_code() {
-    for options in [Options::default(), Options::toroidal()] {
+fn the_default_and_the_toroidal_models_run_the_generated_code() {
+    for options in [Options::default(), Options::toroidal(), toroidal_transfer()] {
         let m = model(options);
         assert!(m.uses_generated_evaluation(), "{options:?}");
         assert!(!with(&m, Evaluator::Ad).uses_generated_evaluation());
@@ -141,9 +168,10 @@ fn the_default_and_the_toroidal_model_run_the_generated_code() {
 
 #[test]
 fn uncovered_models_fall_back_to_ad() {
-    // Toroidal tires without the pitch constraint and the pitch constraint
-    // on thin discs (no generated family), gravity off (V = 0: another
-    // structure) are not the generated files'; they take the AD path.
+    // Toroidal tires without the pitch constraint, the pitch constraint on
+    // thin discs and thin discs with the load transfer (no generated
+    // family), gravity off (V = 0: another structure) are not the generated
+    // files'; they take the AD path.
     for options in [
         Options {
             tire_shape: TireShape::Toroidal,
@@ -160,6 +188,10 @@ fn uncovered_models_fall_back_to_ad() {
         Options {
             gravity: false,
             ..Options::toroidal()
+        },
+        Options {
+            loads: LoadModel::QuasiStaticTransfer,
+            ..Options::default()
         },
     ] {
         let m = model(options);
@@ -308,4 +340,9 @@ fn the_pitch_input_is_where_the_refinement_starts() {
             "AD from μ0 = NaN at state {n}"
         );
     }
+}
+
+#[test]
+fn generated_and_ad_agree_at_a_thousand_random_states_with_toroidal_tires_and_load_transfer() {
+    agree(&model(toroidal_transfer()), STATES, 10);
 }

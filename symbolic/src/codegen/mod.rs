@@ -20,6 +20,24 @@
 //! way ([`record_rhs`]: with the tire law, the drag and the Cholesky solve
 //! of M q̈ = f) into `generated/thin_rhs/`.
 //!
+//! Two families are generated ([`Family`], [`RhsFamily`]): thin discs
+//! without the pitch constraint (`generated/thin/`, `thin_rhs/`) and the
+//! toroidal model of [`crate::Options::toroidal`] (`generated/toroidal/`,
+//! `toroidal_rhs/`, and `toroidal_transfer_rhs/` for its right-hand side
+//! with the quasi-static load transfer, the comparison suite's
+//! `symbolic_toroidal`: a fixed number of load iterations, straight-line).
+//! The toroidal model's pitch μ(φ, δ) comes from a Newton iteration whose
+//! trip count depends on the values ([`crate::pitch::solve`]), which a
+//! straight-line tape cannot hold; so the converged f64 pitch μ0 is an
+//! extra input (the last one), and what the AD path does from it — the
+//! [`crate::pitch::REFINE_STEPS`] Newton steps in the generic scalar
+//! ([`crate::pitch::refine`], no branch on values), the implicit-function
+//! partials μφ, μδ and everything downstream — is recorded through the seam
+//! [`crate::ad::evaluate_ad_from`] / [`crate::kinematics::pose_from`], which
+//! the AD path itself runs with μ0 from [`crate::pitch::start`]. At run
+//! time [`crate::dynamics`] solves μ0 by that f64 Newton (NaN when it
+//! fails, as on the AD path) and calls the generated code.
+//!
 //! `cargo test -p symbolic --test generated` regenerates the files and fails
 //! on any difference (`AWD_REGENERATE=1` writes them).
 
@@ -30,21 +48,20 @@ pub mod scalar;
 
 use crate::ad::{evaluate_ad_from, rhs_from_evaluation};
 use crate::coords::N_DOF;
-use crate::generated::{thin, thin_rhs, toroidal, toroidal_rhs};
+use crate::generated::{thin, thin_rhs, toroidal, toroidal_rhs, toroidal_transfer_rhs};
 use crate::kinematics::pitch_start;
-use crate::model::{FrontContact, Model, TireShape};
+use crate::model::{FrontContact, LoadModel, Model, TireShape};
 pub use emit::{File, emit};
 use expr::Expr;
 pub use expr::Recording;
 
-/// The option sets a generated folder pair covers (structure permitting).
+/// The option sets a generated evaluation covers (structure permitting).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Family {
-    /// Thin discs, no pitch constraint: `generated/thin/`, `thin_rhs/`.
+    /// Thin discs, no pitch constraint: `generated/thin/`.
     Thin,
     /// Torus tires with the pitch constraint ([`crate::Options::toroidal`]):
-    /// `generated/toroidal/`, `toroidal_rhs/`, the f64 Newton's pitch μ0 the
-    /// last input.
+    /// `generated/toroidal/`, the f64 Newton's pitch μ0 the last input.
     Toroidal,
 }
 
@@ -58,11 +75,48 @@ impl Family {
         }
     }
 
-    /// Signatures of the family's generated evaluation and right-hand side.
-    fn signatures(self) -> (u64, u64) {
+    /// Signature of the family's generated evaluation.
+    fn signature(self) -> u64 {
         match self {
-            Self::Thin => (thin::SIGNATURE, thin_rhs::SIGNATURE),
-            Self::Toroidal => (toroidal::SIGNATURE, toroidal_rhs::SIGNATURE),
+            Self::Thin => thin::SIGNATURE,
+            Self::Toroidal => toroidal::SIGNATURE,
+        }
+    }
+}
+
+/// The option sets a generated right-hand side covers (structure
+/// permitting): an evaluation [`Family`] and the tire loads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RhsFamily {
+    /// [`Family::Thin`], static loads (the default options):
+    /// `generated/thin_rhs/`.
+    Thin,
+    /// [`Family::Toroidal`], static loads ([`crate::Options::toroidal`]):
+    /// `generated/toroidal_rhs/`.
+    Toroidal,
+    /// [`Family::Toroidal`] with the quasi-static load transfer (the
+    /// comparison suite's `symbolic_toroidal`):
+    /// `generated/toroidal_transfer_rhs/`.
+    ToroidalTransfer,
+}
+
+impl RhsFamily {
+    /// The family model `m`'s options belong to, if any.
+    pub fn of(m: &Model) -> Option<Self> {
+        match (Family::of(m)?, m.options.loads) {
+            (Family::Thin, LoadModel::Static) => Some(Self::Thin),
+            (Family::Toroidal, LoadModel::Static) => Some(Self::Toroidal),
+            (Family::Toroidal, LoadModel::QuasiStaticTransfer) => Some(Self::ToroidalTransfer),
+            (Family::Thin, LoadModel::QuasiStaticTransfer) => None,
+        }
+    }
+
+    /// Signature of the family's generated right-hand side.
+    fn signature(self) -> u64 {
+        match self {
+            Self::Thin => thin_rhs::SIGNATURE,
+            Self::Toroidal => toroidal_rhs::SIGNATURE,
+            Self::ToroidalTransfer => toroidal_transfer_rhs::SIGNATURE,
         }
     }
 }
@@ -122,9 +176,9 @@ fn pitch_input(m: &Model, q: &[Expr; N_DOF], id: usize) -> Option<Expr> {
     pitch_start(m, q).map(|mu0| Expr::var(id as u32, mu0))
 }
 
-/// Whether the options are those a generated folder pair covers (structure
+/// Whether the options are those a generated evaluation covers (structure
 /// permitting): thin discs without the pitch constraint, or torus tires with
-/// it.
+/// it (the right-hand side also needs loads [`RhsFamily`] covers).
 pub fn covers(m: &Model) -> bool {
     Family::of(m).is_some()
 }
@@ -133,15 +187,15 @@ pub fn covers(m: &Model) -> bool {
 /// or `None` when its recording does not have the generated structure.
 pub fn params(m: &Model) -> Option<Box<[f64]>> {
     let family = Family::of(m)?;
-    checked(record(m), family.signatures().0)
+    checked(record(m), family.signature())
 }
 
 /// The parameters `k` of the generated right-hand side of model `m`'s
 /// family, or `None` when its recording does not have the generated
 /// structure.
 pub fn rhs_params(m: &Model) -> Option<Box<[f64]>> {
-    let family = Family::of(m)?;
-    checked(record_rhs(m), family.signatures().1)
+    let family = RhsFamily::of(m)?;
+    checked(record_rhs(m), family.signature())
 }
 
 /// The recording's parameters if its signature is `signature`.

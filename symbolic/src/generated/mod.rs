@@ -5,3 +5,4 @@ pub mod thin;
 pub mod thin_rhs;
 pub mod toroidal;
 pub mod toroidal_rhs;
+pub mod toroidal_transfer_rhs;
