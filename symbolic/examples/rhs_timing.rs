@@ -13,6 +13,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use symbolic::codegen;
 use symbolic::coords::{DELTA, PHI};
 use symbolic::dynamics::state_derivative;
 use symbolic::sim::{SimConfig, Simulator, Stepping};
@@ -130,6 +131,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 w / n * 1e6,
                 c / n * 1e6
             );
+            if evaluation == Evaluator::Generated {
+                // What the first use of a model costs: its two recordings.
+                let (w, c) = time(|| {
+                    black_box((codegen::params(&m), codegen::rhs_params(&m)));
+                });
+                println!(
+                    "| {tires} | {name} | recording on first use (evaluation and RHS) | {:.1} ms | {:.1} ms | | |",
+                    w * 1e3,
+                    c * 1e3
+                );
+            }
             if options.front_contact == FrontContact::Exact && evaluation == Evaluator::Generated {
                 // The part of it that is not generated: the f64 Newton for μ0.
                 let (w, c) = time(|| {
