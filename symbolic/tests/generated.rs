@@ -3,15 +3,16 @@
 //! dual-number (AD) reference at 1,000 random states.
 //!
 //! `AWD_REGENERATE=1 cargo test -p symbolic --test generated` rewrites the
-//! folders `src/generated/thin/` and `thin_rhs/` after a change to the model
-//! code; every file they hold is shorter than 600 lines.
+//! folders `src/generated/thin/`, `thin_rhs/`, `toroidal/` and
+//! `toroidal_rhs/` after a change to the model code; every file they hold is
+//! shorter than 600 lines.
 
 mod common;
 
 use common::{Rng, model, vehicle};
 use symbolic::codegen::{self, fields};
-use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, state_derivative};
-use symbolic::{Evaluator, Inputs, Model, Options, TireShape};
+use symbolic::dynamics::{Evaluation, Rhs, evaluate, rhs, rhs_from_evaluation, state_derivative};
+use symbolic::{Evaluator, FrontContact, Inputs, LoadModel, Model, Options, TireShape};
 
 /// Folder of the generated thin-disc evaluation.
 const THIN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/thin");
@@ -25,6 +26,35 @@ const THIN_RHS_WHAT: &str = "Thin-disc tires, no pitch constraint, default optio
 /// What the evaluation files hold.
 const THIN_WHAT: &str = "Thin-disc tires, no pitch constraint: M(q), the Lagrangian terms, \
      T, V, p and the contact kinematics of dynamics::evaluate_ad.";
+/// Folder of the generated toroidal evaluation.
+const TOROIDAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/toroidal");
+/// What the toroidal evaluation files hold.
+const TOROIDAL_WHAT: &str = "Torus tires, pitch constraint (Options::toroidal()): M(q), the \
+     Lagrangian terms, T, V, p and the contact kinematics of dynamics::evaluate_ad_from at \
+     x = (q, q̇, μ0), μ0 the f64 Newton's pitch (pitch::start) that pitch::refine starts from.";
+/// Folder of the generated toroidal right-hand side.
+const TOROIDAL_RHS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/generated/toroidal_rhs");
+/// Folder of the generated toroidal right-hand side with the load transfer.
+const TOROIDAL_TRANSFER_RHS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/src/generated/toroidal_transfer_rhs"
+);
+/// What its files hold.
+const TOROIDAL_TRANSFER_RHS_WHAT: &str = "Torus tires, pitch constraint, quasi-static load \
+     transfer (Options::toroidal() with LoadModel::QuasiStaticTransfer, the comparison suite's \
+     symbolic_toroidal): dynamics::rhs_with_input_forces (q̈ by Cholesky, the contacts, M, v_A) \
+     at x = (q, q̇, Q_inputs, μ0), μ0 the f64 Newton's pitch (pitch::start).";
+/// The toroidal options with the quasi-static load transfer.
+fn toroidal_transfer() -> Options {
+    Options {
+        loads: LoadModel::QuasiStaticTransfer,
+        ..Options::toroidal()
+    }
+}
+/// What the toroidal right-hand-side files hold.
+const TOROIDAL_RHS_WHAT: &str = "Torus tires, pitch constraint (Options::toroidal()): \
+     dynamics::rhs_with_input_forces (q̈ by Cholesky, the contacts, M, v_A) at \
+     x = (q, q̇, Q_inputs, μ0), μ0 the f64 Newton's pitch (pitch::start).";
 /// Longest file the generator may write [lines].
 const MAX_FILE_LINES: usize = 600;
 /// Random states of the equality test.
@@ -46,16 +76,44 @@ fn with(m: &Model, evaluation: Evaluator) -> Model {
 
 #[test]
 fn checked_in_files_are_what_the_generator_writes() {
-    let m = model(Options::default());
-    let (ev, rhs) = (codegen::record(&m), codegen::record_rhs(&m));
+    let (evaluation, rhs) = ("crate::types::Evaluation<f64>", "crate::types::Rhs<f64>");
+    let (thin, toroidal) = (model(Options::default()), model(Options::toroidal()));
+    let transfer = model(toroidal_transfer());
     for (dir, files) in [
         (
             THIN,
-            codegen::emit(&ev, "crate::types::Evaluation<f64>", THIN_WHAT, REGENERATE),
+            codegen::emit(&codegen::record(&thin), evaluation, THIN_WHAT, REGENERATE),
         ),
         (
             THIN_RHS,
-            codegen::emit(&rhs, "crate::types::Rhs<f64>", THIN_RHS_WHAT, REGENERATE),
+            codegen::emit(&codegen::record_rhs(&thin), rhs, THIN_RHS_WHAT, REGENERATE),
+        ),
+        (
+            TOROIDAL,
+            codegen::emit(
+                &codegen::record(&toroidal),
+                evaluation,
+                TOROIDAL_WHAT,
+                REGENERATE,
+            ),
+        ),
+        (
+            TOROIDAL_RHS,
+            codegen::emit(
+                &codegen::record_rhs(&toroidal),
+                rhs,
+                TOROIDAL_RHS_WHAT,
+                REGENERATE,
+            ),
+        ),
+        (
+            TOROIDAL_TRANSFER_RHS,
+            codegen::emit(
+                &codegen::record_rhs(&transfer),
+                rhs,
+                TOROIDAL_TRANSFER_RHS_WHAT,
+                REGENERATE,
+            ),
         ),
     ] {
         let dir = std::path::Path::new(dir);
@@ -100,24 +158,39 @@ fn checked_in_files_are_what_the_generator_writes() {
 }
 
 #[test]
-fn the_default_model_runs_the_generated_code() {
-    let m = model(Options::default());
-    assert!(m.uses_generated_evaluation());
-    assert!(!with(&m, Evaluator::Ad).uses_generated_evaluation());
+fn the_default_and_the_toroidal_models_run_the_generated_code() {
+    for options in [Options::default(), Options::toroidal(), toroidal_transfer()] {
+        let m = model(options);
+        assert!(m.uses_generated_evaluation(), "{options:?}");
+        assert!(!with(&m, Evaluator::Ad).uses_generated_evaluation());
+    }
 }
 
 #[test]
 fn uncovered_models_fall_back_to_ad() {
-    // Toroidal tires (another recording) and gravity off (V = 0: another
-    // structure) are not the generated file's; they take the AD path.
+    // Toroidal tires without the pitch constraint, the pitch constraint on
+    // thin discs and thin discs with the load transfer (no generated
+    // family), gravity off (V = 0: another structure) are not the generated
+    // files'; they take the AD path.
     for options in [
-        Options::toroidal(),
         Options {
             tire_shape: TireShape::Toroidal,
             ..Options::default()
         },
         Options {
+            front_contact: FrontContact::Exact,
+            ..Options::default()
+        },
+        Options {
             gravity: false,
+            ..Options::default()
+        },
+        Options {
+            gravity: false,
+            ..Options::toroidal()
+        },
+        Options {
+            loads: LoadModel::QuasiStaticTransfer,
             ..Options::default()
         },
     ] {
@@ -196,4 +269,80 @@ fn close(g: &[f64], a: &[f64], what: &str) {
 #[test]
 fn generated_and_ad_agree_at_a_thousand_random_states() {
     agree(&model(Options::default()), STATES, 10);
+}
+
+#[test]
+fn generated_and_ad_agree_at_a_thousand_random_states_with_toroidal_tires() {
+    agree(&model(Options::toroidal()), STATES, 10);
+}
+
+/// Offset of the generated functions' μ0 input from the converged pitch in
+/// [`the_pitch_input_is_where_the_refinement_starts`] [rad] (the refine
+/// steps then run from an unconverged start; they still converge to
+/// round-off, the gap being nearly linear in μ).
+const MU0_OFFSET_RAD: f64 = 0.2;
+/// Random states of that test.
+const MU0_STATES: usize = 100;
+
+/// The generated toroidal functions start the pitch refinement from their
+/// μ0 input, as `evaluate_ad_from` does from its `mu0`: called directly
+/// with μ0 off the converged pitch they agree with the AD path started
+/// there, and with μ0 = NaN (the f64 Newton failed) they give NaN
+/// accelerations and pitch, as the AD path does (so the input is used, and
+/// a failed solve is still caught downstream as a non-finite state).
+#[test]
+fn the_pitch_input_is_where_the_refinement_starts() {
+    use symbolic::dynamics::evaluate_ad_from;
+    use symbolic::generated::{toroidal, toroidal_rhs};
+    use symbolic::pitch;
+
+    let m = with(&model(Options::toroidal()), Evaluator::Ad);
+    let k = codegen::params(&m).expect("the toroidal evaluation is generated");
+    let k_rhs = codegen::rhs_params(&m).expect("the toroidal RHS is generated");
+    let k: &[f64; toroidal::N_PARAMS] = k.as_ref().try_into().expect("parameter count");
+    let k_rhs: &[f64; toroidal_rhs::N_PARAMS] = k_rhs.as_ref().try_into().expect("parameter count");
+    let generated = |q: &[f64; 7], qd: &[f64; 7], qi: &[f64; 7], mu0: f64| {
+        let x = [&q[..], &qd[..], &[mu0]].concat();
+        let mut ev = Evaluation::default();
+        toroidal::evaluate(k, &x.try_into().expect("inputs"), &mut ev);
+        let x = [&q[..], &qd[..], &qi[..], &[mu0]].concat();
+        let mut r = fields::zero_rhs();
+        toroidal_rhs::evaluate(k_rhs, &x.try_into().expect("inputs"), &mut r);
+        (ev, r)
+    };
+    let mut rng = Rng(12);
+    for n in 0..MU0_STATES {
+        let (q, qd) = rng.state(ROLL_RAD, STEER_RAD);
+        let qi: [f64; 7] = std::array::from_fn(|_| rng.range(-TORQUE_NM, TORQUE_NM));
+        let mu0 = pitch::start(&m, q[3], q[4]) + MU0_OFFSET_RAD;
+        let (eg, rg) = generated(&q, &qd, &qi, mu0);
+        let ea = evaluate_ad_from(&m, &q, &qd, Some(mu0));
+        let (mut vg, mut va) = (Vec::new(), Vec::new());
+        fields::visit(&eg, &mut |_, x| vg.push(x));
+        fields::visit(&ea, &mut |_, x| va.push(x));
+        close(&vg, &va, &format!("evaluation from μ0 at state {n}"));
+        let ra = rhs_from_evaluation(&m, &q, &ea, &qi);
+        let (mut vg, mut va) = (Vec::new(), Vec::new());
+        fields::visit_rhs(&rg, &mut |_, x| vg.push(x));
+        fields::visit_rhs(&ra, &mut |_, x| va.push(x));
+        close(&vg, &va, &format!("right-hand side from μ0 at state {n}"));
+
+        let (eg, rg) = generated(&q, &qd, &qi, f64::NAN);
+        let ra = rhs_from_evaluation(&m, &q, &evaluate_ad_from(&m, &q, &qd, Some(f64::NAN)), &qi);
+        assert!(
+            eg.pose.mu.is_nan() && rg.qdd.iter().all(|x| x.is_nan()),
+            "generated from μ0 = NaN at state {n}: pitch {}, q̈ {:?}",
+            eg.pose.mu,
+            rg.qdd
+        );
+        assert!(
+            ra.qdd.iter().all(|x| x.is_nan()),
+            "AD from μ0 = NaN at state {n}"
+        );
+    }
+}
+
+#[test]
+fn generated_and_ad_agree_at_a_thousand_random_states_with_toroidal_tires_and_load_transfer() {
+    agree(&model(toroidal_transfer()), STATES, 10);
 }

@@ -20,6 +20,24 @@
 //! way ([`record_rhs`]: with the tire law, the drag and the Cholesky solve
 //! of M q̈ = f) into `generated/thin_rhs/`.
 //!
+//! Two families are generated ([`Family`], [`RhsFamily`]): thin discs
+//! without the pitch constraint (`generated/thin/`, `thin_rhs/`) and the
+//! toroidal model of [`crate::Options::toroidal`] (`generated/toroidal/`,
+//! `toroidal_rhs/`, and `toroidal_transfer_rhs/` for its right-hand side
+//! with the quasi-static load transfer, the comparison suite's
+//! `symbolic_toroidal`: a fixed number of load iterations, straight-line).
+//! The toroidal model's pitch μ(φ, δ) comes from a Newton iteration whose
+//! trip count depends on the values ([`crate::pitch::solve`]), which a
+//! straight-line tape cannot hold; so the converged f64 pitch μ0 is an
+//! extra input (the last one), and what the AD path does from it — the
+//! [`crate::pitch::REFINE_STEPS`] Newton steps in the generic scalar
+//! ([`crate::pitch::refine`], no branch on values), the implicit-function
+//! partials μφ, μδ and everything downstream — is recorded through the seam
+//! [`crate::ad::evaluate_ad_from`] / [`crate::kinematics::pose_from`], which
+//! the AD path itself runs with μ0 from [`crate::pitch::start`]. At run
+//! time [`crate::dynamics`] solves μ0 by that f64 Newton (NaN when it
+//! fails, as on the AD path) and calls the generated code.
+//!
 //! `cargo test -p symbolic --test generated` regenerates the files and fails
 //! on any difference (`AWD_REGENERATE=1` writes them).
 
@@ -28,22 +46,93 @@ pub mod expr;
 pub mod fields;
 pub mod scalar;
 
-use crate::ad::{evaluate_ad, rhs_from_evaluation};
+use crate::ad::{evaluate_ad_from, rhs_from_evaluation};
 use crate::coords::N_DOF;
-use crate::generated::{thin, thin_rhs};
-use crate::model::{FrontContact, Model, TireShape};
+use crate::generated::{thin, thin_rhs, toroidal, toroidal_rhs, toroidal_transfer_rhs};
+use crate::kinematics::pitch_start;
+use crate::model::{FrontContact, LoadModel, Model, TireShape};
 pub use emit::{File, emit};
 use expr::Expr;
 pub use expr::Recording;
 
-/// Record the evaluation of model `m` with the inputs q (ids 0..7) and q̇
-/// (ids 7..14). The recording point q = q̇ = 0 only sets the values the
-/// nodes carry; the thin-disc kinematics has no branch on them.
+/// The option sets a generated evaluation covers (structure permitting).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// Thin discs, no pitch constraint: `generated/thin/`.
+    Thin,
+    /// Torus tires with the pitch constraint ([`crate::Options::toroidal`]):
+    /// `generated/toroidal/`, the f64 Newton's pitch μ0 the last input.
+    Toroidal,
+}
+
+impl Family {
+    /// The family model `m`'s options belong to, if any.
+    pub fn of(m: &Model) -> Option<Self> {
+        match (m.options.tire_shape, m.options.front_contact) {
+            (TireShape::Thin, FrontContact::Free) => Some(Self::Thin),
+            (TireShape::Toroidal, FrontContact::Exact) => Some(Self::Toroidal),
+            _ => None,
+        }
+    }
+
+    /// Signature of the family's generated evaluation.
+    fn signature(self) -> u64 {
+        match self {
+            Self::Thin => thin::SIGNATURE,
+            Self::Toroidal => toroidal::SIGNATURE,
+        }
+    }
+}
+
+/// The option sets a generated right-hand side covers (structure
+/// permitting): an evaluation [`Family`] and the tire loads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RhsFamily {
+    /// [`Family::Thin`], static loads (the default options):
+    /// `generated/thin_rhs/`.
+    Thin,
+    /// [`Family::Toroidal`], static loads ([`crate::Options::toroidal`]):
+    /// `generated/toroidal_rhs/`.
+    Toroidal,
+    /// [`Family::Toroidal`] with the quasi-static load transfer (the
+    /// comparison suite's `symbolic_toroidal`):
+    /// `generated/toroidal_transfer_rhs/`.
+    ToroidalTransfer,
+}
+
+impl RhsFamily {
+    /// The family model `m`'s options belong to, if any.
+    pub fn of(m: &Model) -> Option<Self> {
+        match (Family::of(m)?, m.options.loads) {
+            (Family::Thin, LoadModel::Static) => Some(Self::Thin),
+            (Family::Toroidal, LoadModel::Static) => Some(Self::Toroidal),
+            (Family::Toroidal, LoadModel::QuasiStaticTransfer) => Some(Self::ToroidalTransfer),
+            (Family::Thin, LoadModel::QuasiStaticTransfer) => None,
+        }
+    }
+
+    /// Signature of the family's generated right-hand side.
+    fn signature(self) -> u64 {
+        match self {
+            Self::Thin => thin_rhs::SIGNATURE,
+            Self::Toroidal => toroidal_rhs::SIGNATURE,
+            Self::ToroidalTransfer => toroidal_transfer_rhs::SIGNATURE,
+        }
+    }
+}
+
+/// Record the evaluation of model `m` with the inputs q (ids 0..7), q̇
+/// (ids 7..14) and, with the pitch constraint, the f64 Newton's pitch μ0
+/// (id 14) from which [`crate::pitch::refine`] starts. The recording point
+/// q = q̇ = 0 (μ0 the pitch there) only sets the values the nodes carry; the
+/// kinematics has no branch on them (the value-dependent Newton iteration is
+/// what μ0 stands for: it runs in f64 before the generated code).
 pub fn record(m: &Model) -> Recording {
     expr::reset();
     let x = inputs::<{ 2 * N_DOF }>();
     let (q, qd) = (part(&x, 0), part(&x, 1));
-    let ev = evaluate_ad(m, &q, &qd);
+    let mu0 = pitch_input(m, &q, 2 * N_DOF);
+    let ev = evaluate_ad_from(m, &q, &qd, mu0);
     let mut outputs = Vec::new();
     fields::visit(&ev, &mut |name, e: Expr| outputs.push((name, e.id)));
     Recording {
@@ -55,12 +144,14 @@ pub fn record(m: &Model) -> Recording {
 /// Record the right-hand side [`crate::dynamics::rhs_with_input_forces`]
 /// of model `m`
 /// (evaluation, tire and drag forces, Cholesky solve) with the inputs q,
-/// q̇ and the inputs' generalized forces (ids 0..7, 7..14, 14..21).
+/// q̇ and the inputs' generalized forces (ids 0..7, 7..14, 14..21) and,
+/// with the pitch constraint, μ0 (id 21) as in [`record`].
 pub fn record_rhs(m: &Model) -> Recording {
     expr::reset();
     let x = inputs::<{ 3 * N_DOF }>();
     let (q, qd, qi) = (part(&x, 0), part(&x, 1), part(&x, 2));
-    let r = rhs_from_evaluation(m, &q, &evaluate_ad(m, &q, &qd), &qi);
+    let mu0 = pitch_input(m, &q, 3 * N_DOF);
+    let r = rhs_from_evaluation(m, &q, &evaluate_ad_from(m, &q, &qd, mu0), &qi);
     let mut outputs = Vec::new();
     fields::visit_rhs(&r, &mut |name, e: Expr| outputs.push((name, e.id)));
     Recording {
@@ -79,29 +170,35 @@ fn part<const N: usize>(x: &[Expr; N], j: usize) -> [Expr; N_DOF] {
     std::array::from_fn(|i| x[j * N_DOF + i])
 }
 
-/// Whether the options are those the generated thin-disc file covers
-/// (structure permitting): thin discs without the pitch constraint.
+/// With the pitch constraint, input `id` standing for μ0 (its value the
+/// f64 Newton's pitch at the recording point q); `None` without.
+fn pitch_input(m: &Model, q: &[Expr; N_DOF], id: usize) -> Option<Expr> {
+    pitch_start(m, q).map(|mu0| Expr::var(id as u32, mu0))
+}
+
+/// Whether the options are those a generated evaluation covers (structure
+/// permitting): thin discs without the pitch constraint, or torus tires with
+/// it (the right-hand side also needs loads [`RhsFamily`] covers).
 pub fn covers(m: &Model) -> bool {
-    m.options.tire_shape == TireShape::Thin && m.options.front_contact == FrontContact::Free
+    Family::of(m).is_some()
 }
 
-/// The parameters `k` of the generated thin-disc evaluation for model `m`,
+/// The parameters `k` of the generated evaluation of model `m`'s family,
 /// or `None` when its recording does not have the generated structure.
-pub fn params(m: &Model) -> Option<Box<[f64; thin::N_PARAMS]>> {
-    checked(covers(m).then(|| record(m))?, thin::SIGNATURE)
+pub fn params(m: &Model) -> Option<Box<[f64]>> {
+    let family = Family::of(m)?;
+    checked(record(m), family.signature())
 }
 
-/// The parameters `k` of the generated thin-disc right-hand side for model
-/// `m`, or `None` when its recording does not have the generated structure.
-pub fn rhs_params(m: &Model) -> Option<Box<[f64; thin_rhs::N_PARAMS]>> {
-    checked(covers(m).then(|| record_rhs(m))?, thin_rhs::SIGNATURE)
+/// The parameters `k` of the generated right-hand side of model `m`'s
+/// family, or `None` when its recording does not have the generated
+/// structure.
+pub fn rhs_params(m: &Model) -> Option<Box<[f64]>> {
+    let family = RhsFamily::of(m)?;
+    checked(record_rhs(m), family.signature())
 }
 
 /// The recording's parameters if its signature is `signature`.
-fn checked<const N: usize>(rec: Recording, signature: u64) -> Option<Box<[f64; N]>> {
-    if rec.signature() != signature {
-        return None;
-    }
-    let k: Box<[f64]> = rec.tape.consts.into_boxed_slice();
-    k.try_into().ok()
+fn checked(rec: Recording, signature: u64) -> Option<Box<[f64]>> {
+    (rec.signature() == signature).then(|| rec.tape.consts.into_boxed_slice())
 }

@@ -3,3 +3,6 @@
 
 pub mod thin;
 pub mod thin_rhs;
+pub mod toroidal;
+pub mod toroidal_rhs;
+pub mod toroidal_transfer_rhs;
