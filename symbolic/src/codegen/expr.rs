@@ -271,6 +271,12 @@ pub fn take() -> Tape {
     TAPE.with(|t| std::mem::replace(&mut *t.borrow_mut(), Tape::new()))
 }
 
+/// Number of nodes recorded so far on this thread (the id the next new
+/// node gets).
+pub fn len() -> usize {
+    TAPE.with(|t| t.borrow().nodes.len())
+}
+
 fn with<R>(f: impl FnOnce(&mut Tape) -> R) -> R {
     TAPE.with(|t| f(&mut t.borrow_mut()))
 }
