@@ -111,24 +111,31 @@ pub fn passive_forces<S: Scalar>(
     (qf, c)
 }
 
-/// Solve M x = b for symmetric positive definite M (Cholesky).
+/// Solve M x = b for symmetric positive definite M, by the square-root-free
+/// Cholesky factorization M = L D Lᵀ (L unit lower triangular, D diagonal
+/// and positive): one reciprocal per pivot and no square root, so the
+/// triangular solves only multiply.
 pub fn solve_spd<S: Scalar>(mass: &[[S; N_DOF]; N_DOF], b: &[S; N_DOF]) -> [S; N_DOF] {
+    // l[i][j] = L_ij and ld[i][j] = L_ij D_jj below the diagonal; inv_d[j] = 1/D_jj.
     let mut l = [[S::zero(); N_DOF]; N_DOF];
+    let mut ld = [[S::zero(); N_DOF]; N_DOF];
+    let mut inv_d = [S::zero(); N_DOF];
     for i in 0..N_DOF {
-        for j in 0..=i {
-            let s = mass[i][j] - (0..j).fold(S::zero(), |acc, k| acc + l[i][k] * l[j][k]);
-            l[i][j] = if i == j { s.sqrt() } else { s / l[j][j] };
+        for j in 0..i {
+            ld[i][j] = mass[i][j] - (0..j).fold(S::zero(), |acc, k| acc + ld[i][k] * l[j][k]);
+            l[i][j] = ld[i][j] * inv_d[j];
         }
+        let d = mass[i][i] - (0..i).fold(S::zero(), |acc, k| acc + ld[i][k] * l[i][k]);
+        inv_d[i] = d.recip();
     }
+    // L y = b, then Lᵀ x = D⁻¹ y.
     let mut y = [S::zero(); N_DOF];
     for i in 0..N_DOF {
-        let s = b[i] - (0..i).fold(S::zero(), |acc, k| acc + l[i][k] * y[k]);
-        y[i] = s / l[i][i];
+        y[i] = b[i] - (0..i).fold(S::zero(), |acc, k| acc + l[i][k] * y[k]);
     }
     let mut x = [S::zero(); N_DOF];
     for i in (0..N_DOF).rev() {
-        let s = y[i] - (i + 1..N_DOF).fold(S::zero(), |acc, k| acc + l[k][i] * x[k]);
-        x[i] = s / l[i][i];
+        x[i] = y[i] * inv_d[i] - (i + 1..N_DOF).fold(S::zero(), |acc, k| acc + l[k][i] * x[k]);
     }
     x
 }
@@ -154,5 +161,62 @@ pub fn rhs_from_evaluation<S: Scalar>(
         contacts,
         mass: ev.mass,
         v_a: ev.rates.v_a.into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Componentwise backward error allowed of the solve, relative to
+    /// (|M| |x| + |b|)_i: a few tens of machine epsilons for n = 7 [-].
+    const RESIDUAL_TOL: f64 = 1e-14;
+    /// Matrices of the test [-].
+    const MATRICES: usize = 200;
+    /// Spread of the diagonal scales, as powers of ten: M's entries range
+    /// from rotor inertias to the total mass [-].
+    const DECADES: f64 = 4.0;
+
+    /// A small deterministic generator in [0, 1).
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// M x = b to rounding for SPD M = S (Bᵀ B + I) S, S a diagonal of
+    /// scales over several decades, and random b.
+    #[test]
+    fn solve_spd_solves_badly_scaled_spd_systems() {
+        let mut rng = Lcg(7);
+        for _ in 0..MATRICES {
+            let b_mat: [[f64; N_DOF]; N_DOF] =
+                std::array::from_fn(|_| std::array::from_fn(|_| rng.next() - 0.5));
+            let scale: [f64; N_DOF] =
+                std::array::from_fn(|_| 10f64.powf(DECADES * (rng.next() - 0.5)));
+            let m: [[f64; N_DOF]; N_DOF] = std::array::from_fn(|i| {
+                std::array::from_fn(|j| {
+                    let btb: f64 = (0..N_DOF).map(|k| b_mat[k][i] * b_mat[k][j]).sum();
+                    scale[i] * (btb + if i == j { 1.0 } else { 0.0 }) * scale[j]
+                })
+            });
+            let b: [f64; N_DOF] = std::array::from_fn(|_| rng.next() - 0.5);
+            let x = solve_spd(&m, &b);
+            // Componentwise (Oettli–Prager) backward error: scale-invariant.
+            for i in 0..N_DOF {
+                let r: f64 = (0..N_DOF).map(|j| m[i][j] * x[j]).sum::<f64>() - b[i];
+                let size: f64 =
+                    (0..N_DOF).map(|j| (m[i][j] * x[j]).abs()).sum::<f64>() + b[i].abs();
+                assert!(
+                    r.abs() <= RESIDUAL_TOL * size,
+                    "row {i}: residual {r:e}, scale {size:e}"
+                );
+            }
+        }
     }
 }
