@@ -4,7 +4,7 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0x101256f0f718a0c5;
+pub const SIGNATURE: u64 = 0xe476df444f05588f;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 62;
 /// Number of inputs `x`.
