@@ -16,7 +16,10 @@
 //! counts only the right-hand sides (divide by N): the instructions, and
 //! the calls into libm per function. `rhs_profile time` prints the wall time
 //! of one right-hand side, minimum over many short repetitions (the ones
-//! that other sessions' load did not slow down).
+//! that other sessions' load did not slow down). `rhs_profile bits` prints a
+//! hash of the bits of every output of the generated right-hand side at
+//! states scattered about the turn: equal hashes of two builds mean the
+//! same results bit for bit.
 
 use std::collections::BTreeMap;
 use std::hint::black_box;
@@ -27,13 +30,54 @@ use symbolic::codegen::{
     self,
     expr::{self, Expr, Op},
 };
-use symbolic::dynamics::state_derivative;
+use symbolic::dynamics::{rhs, state_derivative};
 use symbolic::trim::{TrimTarget, solve};
 use symbolic::{Evaluator, Inputs, Model, N_DOF, Options};
 use vehicle::Vehicle;
 
 /// Right-hand sides of a profile run unless given [-].
 const DEFAULT_CALLS: usize = 10_000;
+/// States of the bit hash [-].
+const HASHED_STATES: usize = 10_000;
+/// Half-widths of the scatter of those states about the turn, per
+/// coordinate and rate (q [m, rad], q̇ [m/s, rad/s]).
+const SCATTER: [f64; 14] = [
+    50.0, 50.0, 3.0, 0.9, 0.6, 9.0, 9.0, 5.0, 5.0, 1.0, 2.0, 3.0, 20.0, 20.0,
+];
+/// Half-width of the scatter of the input torques [N m].
+const TORQUE_SCATTER_NM: f64 = 100.0;
+
+/// FNV-1a of the bits of every output of the generated right-hand side at
+/// scattered states.
+fn bit_hash(m: &Model, x0: &[f64; 14]) -> u64 {
+    let mut seed = 1u64;
+    let mut uniform = move || {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        2.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64) - 1.0
+    };
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for _ in 0..HASHED_STATES {
+        let x: [f64; 14] = std::array::from_fn(|i| x0[i] + SCATTER[i] * uniform());
+        let q: [f64; N_DOF] = std::array::from_fn(|i| x[i]);
+        let qd: [f64; N_DOF] = std::array::from_fn(|i| x[N_DOF + i]);
+        let u = Inputs {
+            tau_rear: TORQUE_SCATTER_NM * uniform(),
+            tau_front: TORQUE_SCATTER_NM * uniform(),
+            tau_steer: TORQUE_SCATTER_NM * uniform(),
+        };
+        let r = rhs(m, &q, &qd, &u);
+        codegen::fields::visit_rhs(&r, &mut |_, v: f64| {
+            for b in v.to_bits().to_le_bytes() {
+                h ^= b as u64;
+                h = h.wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        });
+    }
+    h
+}
+
 /// Right-hand sides per timed repetition [-].
 const TIMED_CALLS: usize = 5_000;
 /// Timed repetitions; the minimum is reported [-].
@@ -182,9 +226,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         print_ops(&m);
         return Ok(());
     }
-    let timed = arg.as_deref() == Some("time");
+    let (timed, bits) = (
+        arg.as_deref() == Some("time"),
+        arg.as_deref() == Some("bits"),
+    );
     let calls = match arg {
-        Some(a) if !timed => a.parse()?,
+        Some(a) if !timed && !bits => a.parse()?,
         _ => DEFAULT_CALLS,
     };
     assert!(m.uses_generated_evaluation());
@@ -202,6 +249,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     });
     let u = trim.inputs;
+    if bits {
+        println!(
+            "bit hash of the generated RHS at {HASHED_STATES} states: {:#018x}",
+            bit_hash(&m, &x)
+        );
+        return Ok(());
+    }
     if timed {
         let mut best = f64::INFINITY;
         for _ in 0..REPEATS {

@@ -378,6 +378,9 @@ impl Expr {
         if op == Bin::Sub && a == ZERO {
             return other.unary(Un::Neg);
         }
+        if let Some(r) = self.without_negation(op, other) {
+            return r;
+        }
         let folded = with(|t| {
             if t.is_const(a) && t.is_const(b) {
                 return None;
@@ -404,6 +407,34 @@ impl Expr {
             Some(id) => Self { id, val },
             None => Self::konst(val),
         }
+    }
+
+    /// `self op other` with a negated operand −y taken out of it, by
+    /// identities that hold bit for bit in IEEE arithmetic (x − y is defined
+    /// as x + (−y), and rounding is symmetric about zero):
+    /// x + (−y) = x − y, (−x) + y = y − x, x − (−y) = x + y,
+    /// (−x)·(−y) = x·y, (−x)·y = −(x·y), x·(−y) = −(x·y), and the same for
+    /// the quotient. The negation node becomes dead where it had no other
+    /// use, and a negation moved out of a product can be absorbed by the sum
+    /// it enters. `None` when no operand is a negation.
+    fn without_negation(self, op: Bin, other: Self) -> Option<Self> {
+        let negated = |e: Self| match with(|t| t.nodes[e.id as usize]) {
+            Op::Un(Un::Neg, inner) => Some(Self {
+                id: inner,
+                val: -e.val,
+            }),
+            _ => None,
+        };
+        let (x, y) = (negated(self), negated(other));
+        Some(match (op, x, y) {
+            (Bin::Add, _, Some(y)) => self.binary(Bin::Sub, y),
+            (Bin::Add, Some(x), None) => other.binary(Bin::Sub, x),
+            (Bin::Sub, _, Some(y)) => self.binary(Bin::Add, y),
+            (Bin::Mul | Bin::Div, Some(x), Some(y)) => x.binary(op, y),
+            (Bin::Mul | Bin::Div, Some(x), None) => x.binary(op, other).unary(Un::Neg),
+            (Bin::Mul | Bin::Div, None, Some(y)) => self.binary(op, y).unary(Un::Neg),
+            _ => return None,
+        })
     }
 
     fn zero_literal() -> Self {

@@ -41,6 +41,7 @@ pub(super) fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], c: &mut [f64; N
     out.rates.omega_r[2] = x[9];
     out.rates.omega_r_body[0] = x[10];
     out.rates.omega_wr[0] = x[10];
+    out.rates.v_p_material[2] = 0.0;
     out.rates.v_p[2] = 0.0;
     out.rates.spin_r = x[12];
     out.rates.spin_f = x[13];
@@ -122,6 +123,7 @@ pub(super) fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], c: &mut [f64; N
     out.unit[2].omega_wf[0] = 0.0;
     out.unit[2].omega_wf[1] = 0.0;
     out.unit[2].omega_wf[2] = 1.0;
+    out.unit[2].v_p_material[0] = 0.0;
     out.unit[2].v_p_material[1] = k[3];
     out.unit[2].v_p_material[2] = 0.0;
     out.unit[2].v_s_material[2] = 0.0;
@@ -155,6 +157,8 @@ pub(super) fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], c: &mut [f64; N
     out.unit[3].omega_wf[1] = 0.0;
     out.unit[3].omega_wf[2] = 0.0;
     out.unit[3].v_p_material[0] = 0.0;
+    out.unit[3].v_p_material[1] = 0.0;
+    out.unit[3].v_p_material[2] = 0.0;
     out.unit[3].v_s_material[0] = 0.0;
     out.unit[3].v_p[0] = 0.0;
     out.unit[3].v_p[1] = 0.0;
@@ -273,8 +277,10 @@ pub(super) fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], c: &mut [f64; N
     out.unit[6].spin_r = 0.0;
     out.unit[6].spin_f = 1.0;
     out.unit[6].steer_rate = 0.0;
+    out.mass[0][1] = 0.0;
     out.mass[0][5] = 0.0;
     out.mass[0][6] = 0.0;
+    out.mass[1][0] = 0.0;
     out.mass[1][5] = 0.0;
     out.mass[1][6] = 0.0;
     out.mass[3][5] = 0.0;

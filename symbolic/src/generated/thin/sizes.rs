@@ -4,10 +4,10 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0x4a43b6d4e7b2114b;
+pub const SIGNATURE: u64 = 0x895a5db3e15f43fb;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 38;
 /// Number of inputs `x`.
 pub const N_INPUTS: usize = 14;
 /// Number of values one part computes for a later one.
-pub const N_CARRIED: usize = 135;
+pub const N_CARRIED: usize = 129;

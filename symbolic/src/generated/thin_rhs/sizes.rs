@@ -4,7 +4,7 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0xe476df444f05588f;
+pub const SIGNATURE: u64 = 0x1e9549ae8528ef9e;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 62;
 /// Number of inputs `x`.
