@@ -10,6 +10,11 @@
 //! that are literals, inputs or parameters in the last part). The parts are
 //! `#[inline(always)]`, so the compiler sees the one straight line of before
 //! and keeps the carry array in registers or on the stack as it likes.
+//! `evaluate` runs that line compiled for AVX where the processor has it
+//! (runtime detection; the VEX three-operand forms save the register copies
+//! of SSE2, about 14 % of the instructions of the RHS) and for the baseline
+//! target elsewhere: the same IEEE operations in the same order, so the same
+//! bits.
 
 use std::fmt::Write;
 
@@ -212,8 +217,30 @@ pub fn emit(rec: &Recording, out_type: &str, what: &str, regenerate: &str) -> Ve
          use {out_path};\n\
          pub use sizes::{{N_CARRIED, N_INPUTS, N_PARAMS, SIGNATURE}};\n\
          \n\
-         /// Every output at the inputs `x` with parameters `k`.\n\
+         /// Every output at the inputs `x` with parameters `k`. On an x86-64\n\
+         /// processor with AVX, by the same statements compiled for AVX: the same\n\
+         /// IEEE operations in the same order (Rust fuses no multiply-add), so the\n\
+         /// same bits, with fewer register copies.\n\
          pub fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut {out_name}) {{\n\
+         \x20   #[cfg(target_arch = \"x86_64\")]\n\
+         \x20   if std::arch::is_x86_feature_detected!(\"avx\") {{\n\
+         \x20       // SAFETY: the processor has AVX, the one requirement of `with_avx`.\n\
+         \x20       unsafe {{ with_avx(k, x, out) }};\n\
+         \x20       return;\n\
+         \x20   }}\n\
+         \x20   parts(k, x, out);\n\
+         }}\n\
+         \n\
+         /// [`parts`] compiled for AVX.\n\
+         #[cfg(target_arch = \"x86_64\")]\n\
+         #[target_feature(enable = \"avx\")]\n\
+         fn with_avx(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut {out_name}) {{\n\
+         \x20   parts(k, x, out);\n\
+         }}\n\
+         \n\
+         /// The parts in order, inlined into each caller.\n\
+         #[inline(always)]\n\
+         fn parts(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut {out_name}) {{\n\
          \x20   let mut c = [0.0; N_CARRIED];\n"
     );
     for p in part_names(n_parts) {

@@ -11,8 +11,30 @@ pub mod sizes;
 use crate::types::Rhs;
 pub use sizes::{N_CARRIED, N_INPUTS, N_PARAMS, SIGNATURE};
 
-/// Every output at the inputs `x` with parameters `k`.
+/// Every output at the inputs `x` with parameters `k`. On an x86-64
+/// processor with AVX, by the same statements compiled for AVX: the same
+/// IEEE operations in the same order (Rust fuses no multiply-add), so the
+/// same bits, with fewer register copies.
 pub fn evaluate(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut Rhs<f64>) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the processor has AVX, the one requirement of `with_avx`.
+        unsafe { with_avx(k, x, out) };
+        return;
+    }
+    parts(k, x, out);
+}
+
+/// [`parts`] compiled for AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn with_avx(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut Rhs<f64>) {
+    parts(k, x, out);
+}
+
+/// The parts in order, inlined into each caller.
+#[inline(always)]
+fn parts(k: &[f64; N_PARAMS], x: &[f64; N_INPUTS], out: &mut Rhs<f64>) {
     let mut c = [0.0; N_CARRIED];
     part1::evaluate(k, x, &mut c, out);
     part2::evaluate(k, x, &mut c, out);
