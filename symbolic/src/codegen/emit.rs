@@ -4,7 +4,7 @@
 //! A recording becomes a folder: `mod.rs` (the entry point `evaluate`, which
 //! calls the parts in order), `sizes.rs` (signature and counts, the only
 //! thing the parts name besides the output type) and `part1.rs`, `part2.rs`,
-//! … (the statements in tape order). A value a later part uses lives in the
+//! … (the statements in [`calls_first`] order). A value a later part uses lives in the
 //! carry array `c` (slots numbered by node order); every other value is a
 //! local `let`. Each output is written in the part that computes it (outputs
 //! that are literals, inputs or parameters in the last part). The parts are
@@ -60,12 +60,13 @@ pub fn emit(rec: &Recording, out_type: &str, what: &str, regenerate: &str) -> Ve
             cos_of.insert(a, id as u32);
         }
     }
-    // Statements in tape order; temporaries numbered as they are defined.
+    // Statements, libm calls first; temporaries numbered as they are defined.
     let mut temp = vec![None::<usize>; nodes.len()];
     let mut stmts = Vec::new();
     let mut stmt_of = vec![usize::MAX; nodes.len()];
     let mut temps = 0usize;
-    for (id, op) in nodes.iter().enumerate() {
+    for id in calls_first(nodes, &live) {
+        let op = &nodes[id];
         if leaf(op).is_some() || !live[id] || temp[id].is_some() {
             continue;
         }
@@ -298,6 +299,35 @@ pub fn emit(rec: &Recording, out_type: &str, what: &str, regenerate: &str) -> Ve
 /// Names of the part modules, in order.
 fn part_names(n: usize) -> impl Iterator<Item = String> {
     (1..=n).map(|p| format!("part{p}"))
+}
+
+/// Whether a node is a call into libm (which clobbers every vector
+/// register).
+fn is_call(op: &Op) -> bool {
+    use super::expr::Bin;
+    match *op {
+        Op::Un(u, _) => !matches!(u, Un::Neg | Un::Abs | Un::Sqrt | Un::Recip | Un::Signum),
+        Op::Bin(b, _, _) => matches!(b, Bin::Atan2 | Bin::Powf | Bin::Log | Bin::Rem),
+        _ => false,
+    }
+}
+
+/// The nodes in an evaluation order that makes the libm calls early: the
+/// calls and everything they depend on, in tape order, then the rest in
+/// tape order. Values live across a call are spilled; computed after the
+/// last call, the bulk of the arithmetic keeps its registers.
+fn calls_first(nodes: &[Op], live: &[bool]) -> Vec<usize> {
+    let mut before = vec![false; nodes.len()];
+    for id in (0..nodes.len()).rev() {
+        if live[id] && (before[id] || is_call(&nodes[id])) {
+            before[id] = true;
+            for a in operands(&nodes[id]) {
+                before[a as usize] = true;
+            }
+        }
+    }
+    let first = (0..nodes.len()).filter(|&id| before[id]);
+    first.chain((0..nodes.len()).filter(|&id| !before[id])).collect()
 }
 
 /// Nodes the outputs depend on.

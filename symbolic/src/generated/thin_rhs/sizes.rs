@@ -10,4 +10,4 @@ pub const N_PARAMS: usize = 62;
 /// Number of inputs `x`.
 pub const N_INPUTS: usize = 21;
 /// Number of values one part computes for a later one.
-pub const N_CARRIED: usize = 136;
+pub const N_CARRIED: usize = 124;
