@@ -4,7 +4,7 @@
 //! A recording becomes a folder: `mod.rs` (the entry point `evaluate`, which
 //! calls the parts in order), `sizes.rs` (signature and counts, the only
 //! thing the parts name besides the output type) and `part1.rs`, `part2.rs`,
-//! … (the statements in [`calls_first`] order). A value a later part uses lives in the
+//! … (the statements in `calls_first` order). A value a later part uses lives in the
 //! carry array `c` (slots numbered by node order); every other value is a
 //! local `let`. Each output is written in the part that computes it (outputs
 //! that are literals, inputs or parameters in the last part). The parts are

@@ -321,13 +321,8 @@ impl Expr {
         Self { id, val }
     }
 
-    /// `op(self)`, recorded (folded on a constant, −(−x) = x, and the
-    /// trigonometric functions of an arctangent written algebraically, see
-    /// [`Expr::of_atan`]).
+    /// `op(self)`, recorded (folded on a constant, −(−x) = x).
     pub fn unary(self, op: Un) -> Self {
-        if let Some(r) = self.of_atan(op) {
-            return r;
-        }
         let val = op.eval(self.val);
         let folded = with(|t| {
             if t.is_const(self.id) {
@@ -342,32 +337,6 @@ impl Expr {
             Some(id) => Self { id, val },
             None => Self::konst(val),
         }
-    }
-
-    /// tan, sin or cos of `self` = atan(a) as the algebraic identities
-    /// tan(atan a) = a, sin(atan a) = a / √(1 + a²), cos(atan a) = 1 / √(1 + a²):
-    /// no libm call (a square root and a division instead, or nothing). They
-    /// are exact in real arithmetic; in floating point they differ from the
-    /// composed calls by a few units in the last place. `None` for any other
-    /// operation or operand.
-    fn of_atan(self, op: Un) -> Option<Self> {
-        if !matches!(op, Un::Tan | Un::Sin | Un::Cos) {
-            return None;
-        }
-        let Op::Un(Un::Atan, a) = with(|t| t.nodes[self.id as usize]) else {
-            return None;
-        };
-        // The operand's value at the recording point, as tan(atan a).
-        let a = Self {
-            id: a,
-            val: self.val.tan(),
-        };
-        let hyp = || (Self::konst(1.0).binary(Bin::Add, a.binary(Bin::Mul, a))).unary(Un::Sqrt);
-        Some(match op {
-            Un::Tan => a,
-            Un::Sin => a.binary(Bin::Div, hyp()),
-            _ => hyp().unary(Un::Recip),
-        })
     }
 
     /// `self op other`, recorded (identities and constants folded,

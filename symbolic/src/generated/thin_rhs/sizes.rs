@@ -4,10 +4,10 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0x1e9549ae8528ef9e;
+pub const SIGNATURE: u64 = 0xa8a8a28c3a5ec891;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 62;
 /// Number of inputs `x`.
 pub const N_INPUTS: usize = 21;
 /// Number of values one part computes for a later one.
-pub const N_CARRIED: usize = 124;
+pub const N_CARRIED: usize = 121;
