@@ -327,7 +327,9 @@ fn calls_first(nodes: &[Op], live: &[bool]) -> Vec<usize> {
         }
     }
     let first = (0..nodes.len()).filter(|&id| before[id]);
-    first.chain((0..nodes.len()).filter(|&id| !before[id])).collect()
+    first
+        .chain((0..nodes.len()).filter(|&id| !before[id]))
+        .collect()
 }
 
 /// Nodes the outputs depend on.
