@@ -4,10 +4,10 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0x51fde29a6067ab99;
+pub const SIGNATURE: u64 = 0xc40ba73453190c85;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 36;
 /// Number of inputs `x`.
 pub const N_INPUTS: usize = 15;
 /// Number of values one part computes for a later one.
-pub const N_CARRIED: usize = 518;
+pub const N_CARRIED: usize = 555;

@@ -4,10 +4,10 @@
 
 /// Structure hash of the recording this folder was generated from (all
 /// its outputs).
-pub const SIGNATURE: u64 = 0x3ec2a0a5b565f6ae;
+pub const SIGNATURE: u64 = 0xd1cd315b22ea2287;
 /// Number of parameters `k`.
 pub const N_PARAMS: usize = 62;
 /// Number of inputs `x`.
 pub const N_INPUTS: usize = 22;
 /// Number of values one part computes for a later one.
-pub const N_CARRIED: usize = 583;
+pub const N_CARRIED: usize = 640;
