@@ -1,6 +1,7 @@
 //! Shared helpers of the physics checks.
 #![allow(dead_code)]
 
+pub mod modal_energy;
 pub mod planar;
 
 use multibody::{Config, Machine};

@@ -430,7 +430,23 @@ pub struct Linear {
     /// machine's `Observation::height` (main frame, rider, swingarm, rear
     /// wheel, flywheel) [m per state unit].
     pub heave: DVector<f64>,
+    /// Mass matrix over the coordinates x, z, θ, u_f, u_r, φ_r, φ_f
+    /// (rows [`RATES`]..[`SLIPS`] of the state are their rates) [kg, kg m, kg m²].
+    pub mass: DMatrix<f64>,
+    /// Each tire's tread energy per squared relaxed slip, C_κ σ / 2: the
+    /// tread deflection σ s under the force C_κ s stores C_κ σ s² / 2
+    /// (rear, front) [J].
+    pub tread: [f64; 2],
+    /// Velocity of the sprung body's mass centre (main frame, rider,
+    /// steering head and flywheel), forward and up, per coordinate rate
+    /// (2 × 7, over x, z, θ, u_f, u_r, φ_r, φ_f) [m/s per unit rate].
+    pub sprung_centre: DMatrix<f64>,
 }
+
+/// First state row of the rates (after the positions z, θ, u_f, u_r).
+pub const RATES: usize = POSITIONS.len();
+/// First state row of the relaxed slips (rear, front).
+pub const SLIPS: usize = RATES + NQ;
 
 impl Linear {
     /// The model of machine `m` (vehicle `v`) at `speed` [m/s].
@@ -447,11 +463,12 @@ impl Linear {
         let row = |i: usize| j.row(i).clone_owned();
         let hub = |w: usize, axis: usize| row(3 * bodies.len() + 2 * w + axis);
         let spec = v.multibody.as_ref().expect("multibody");
-        let minv = mass.try_inverse().expect("mass matrix regular");
+        let minv = mass.clone().try_inverse().expect("mass matrix regular");
         let np = POSITIONS.len();
         let (rates, slips) = (np, np + NQ);
         let mut a = DMatrix::zeros(STATES, STATES);
         let mut b = DMatrix::zeros(STATES, 3 * 2);
+        let mut tread = [0.0; 2];
         for (w, id) in [(0, WheelId::Rear), (1, WheelId::Front)] {
             let [k, c, radius] = p.tire[w];
             let jz = hub(w, 1);
@@ -470,7 +487,9 @@ impl Linear {
             let mut jp = jx;
             jp[(0, 5 + w)] += radius;
             let sigma = spec.tires.get(id).relaxation_length_longitudinal;
-            let f = &minv * jp.transpose() * slip_stiffness(v, id, load);
+            let c_kappa = slip_stiffness(v, id, load);
+            tread[w] = 0.5 * c_kappa * sigma;
+            let f = &minv * jp.transpose() * c_kappa;
             a.view_mut((rates, slips + w), (NQ, 1)).copy_from(&f);
             a[(slips + w, slips + w)] = -speed / sigma;
             for c in 0..NQ {
@@ -498,11 +517,27 @@ impl Linear {
                 heave[k] += body.mass / rear_mass * j[(3 * i + 1, c)];
             }
         }
+        // The sprung pieces come first in `bodies`, the flywheel (if any) last.
+        let mut sprung: Vec<usize> = (0..p.sprung.len()).collect();
+        if p.flywheel.is_some() {
+            sprung.push(bodies.len() - 1);
+        }
+        let sprung_mass: f64 = sprung.iter().map(|&i| bodies[i].mass).sum();
+        let sprung_centre = DMatrix::from_fn(2, NQ, |axis, c| {
+            sprung
+                .iter()
+                .map(|&i| bodies[i].mass * j[(3 * i + axis, c)])
+                .sum::<f64>()
+                / sprung_mass
+        });
         Linear {
             a,
             b,
             wheelbase,
             heave,
+            mass,
+            tread,
+            sprung_centre,
         }
     }
 
