@@ -52,14 +52,24 @@ fn reduced_state_round_trips() {
 /// and a perturbation too large (nonlinearity) or too small (round-off).
 #[test]
 fn modes_do_not_depend_on_horizon_or_perturbation() {
-    // The full machine's in-plane and tire-lag modes are named less
-    // robustly than its lateral ones: check its weave and capsize.
+    // The full machine's in-plane modes too, named by their energy (the
+    // first of each name: at 1 ms the pitch pair is two real roots).
     let cases = [
         (
             Config::equivalent(),
             &[Mode::Weave, Mode::Wobble, Mode::Capsize][..],
         ),
-        (Config::default(), &[Mode::Weave, Mode::Capsize][..]),
+        (
+            Config::default(),
+            &[
+                Mode::Weave,
+                Mode::Capsize,
+                Mode::Bounce,
+                Mode::Pitch,
+                Mode::WheelHop,
+                Mode::Relaxation,
+            ][..],
+        ),
     ];
     for (config, modes) in cases {
         let (mut m, n) = settled(&config);

@@ -9,12 +9,12 @@
 //! with the same JSON names for weave, wobble and capsize. The integrator
 //! is rapier's first-order one at `config.dt_s`: λ carries its O(dt) error.
 
+pub mod energy;
 pub mod jacobian;
 pub mod mode;
 pub mod naming;
 pub mod state;
 
-use rapier3d_f64::na::Complex;
 use serde::{Deserialize, Serialize};
 use vehicle::Vehicle;
 
@@ -22,7 +22,7 @@ use crate::config::Config;
 use crate::error::{BuildError, Failure};
 use crate::machine::Machine;
 pub use mode::Mode;
-use naming::{Participation, Weights};
+use naming::Weights;
 pub use state::{Component, StateLayout};
 
 /// Default horizon of the step map [s].
@@ -207,29 +207,29 @@ pub fn about(
     let dt = m.config.dt_s;
     let horizon = (h / dt).round().max(1.0) * dt;
     let phi = jacobian::step_map_jacobian(m, nominal, horizon, p)?;
-    let weights = Weights {
-        speed,
-        length: 0.5 * m.vehicle.wheelbase(),
-        radius: m.tires[0].radius,
-        swingarm_length: m.susp.lever,
-    };
-    let mut raw: Vec<(Complex<f64>, Participation)> = phi
+    let weights = Weights { speed };
+    let energy = energy::ModalEnergy::of(m, nominal);
+    let mut raw: Vec<naming::Raw> = phi
         .complex_eigenvalues()
         .iter()
         .filter(|mu| mu.im >= 0.0)
         .map(|&mu| {
             let l = jacobian::continuous(mu, horizon);
             let x = naming::eigenvector(&phi, mu);
-            (l, naming::participation(&nominal.layout, &x, l, &weights))
+            let p = naming::participation(&nominal.layout, &x, l, &weights);
+            (l, p, energy.shares(&x))
         })
         .collect();
     raw.sort_by(|x, y| y.0.re.total_cmp(&x.0.re).then(x.0.im.total_cmp(&y.0.im)));
-    let max_phase_rad = raw.iter().map(|(l, _)| l.im * horizon).fold(0.0, f64::max);
+    let max_phase_rad = raw
+        .iter()
+        .map(|(l, _, _)| l.im * horizon)
+        .fold(0.0, f64::max);
     let modes = naming::name_modes(&raw);
     let eigen = raw
         .iter()
         .zip(modes)
-        .map(|((l, _), mode)| Eigen {
+        .map(|((l, _, _), mode)| Eigen {
             re: l.re,
             im: l.im,
             mode,

@@ -12,19 +12,24 @@ pub enum Mode {
     Wobble,
     /// Slow roll-led real mode.
     Capsize,
-    /// Vertical motion of the main frame (on the tires / the suspension).
+    /// In-plane mode whose kinetic energy is mostly the sprung body's heave
+    /// (its mass centre's vertical motion).
     Bounce,
-    /// Pitch of the main frame.
+    /// In-plane mode whose kinetic energy is mostly the main frame's pitch.
     Pitch,
-    /// Oscillation led by the suspension travel (unsprung masses on the tires).
+    /// Oscillation whose kinetic energy is mostly a suspension travel (the
+    /// unsprung masses on the tires).
     WheelHop,
-    /// Real mode led by the suspension travel.
+    /// Real mode whose kinetic energy is mostly a suspension travel.
     Suspension,
-    /// Mode led by the relaxed tire slips (tire lag).
+    /// Tire lag: a lateral mode led by the relaxed slips, or an in-plane
+    /// mode whose energy is mostly the wheels' spin and the treads' (the
+    /// spin oscillating against the tread, or the tread relaxing).
     Relaxation,
-    /// Fast real mode led by the wheel spin rates.
+    /// Real in-plane mode led by the wheels, with more energy in their spin
+    /// than in their treads.
     WheelSpin,
-    /// Slow mode led by the forward speed.
+    /// In-plane mode whose kinetic energy is mostly surge (the forward speed).
     Longitudinal,
     /// Anything else.
     Other,

@@ -1,10 +1,13 @@
 //! Names of the modes from their eigenvectors: the lateral (mirror-odd)
-//! modes as the symbolic model names them (wobble, weave, capsize), the
-//! in-plane ones by the motion that dominates (bounce, pitch, wheel hop,
-//! suspension, wheel spin, longitudinal), tire-lag modes as relaxation.
+//! modes as the symbolic model names them (wobble, weave, capsize, tire lag
+//! as relaxation), from their angles; the in-plane ones by where their
+//! energy sits ([`crate::modes::energy`]): bounce, pitch, wheel hop,
+//! suspension, the wheels' spin against their treads (relaxation, wheel
+//! spin), longitudinal.
 
 use rapier3d_f64::na::{Complex, DMatrix, DVector};
 
+use crate::modes::energy::{Group, Shares};
 use crate::modes::mode::Mode;
 use crate::modes::state::{Component, StateLayout};
 
@@ -14,14 +17,23 @@ pub const WOBBLE_MIN_HZ: f64 = 4.0;
 /// Real modes faster than this are wheel-spin or other fast modes [1/s]
 /// (as the symbolic model).
 pub const FAST_REAL: f64 = 20.0;
-/// A mode is tire lag when its relaxed slips exceed this many times the
-/// mechanical motion of the same plane (the slips a mechanical mode drives
-/// are of the order of its angles) [-].
+/// A lateral mode is tire lag when its relaxed slips exceed this many times
+/// its mechanical motion (the slips a mechanical mode drives are of the
+/// order of its angles) [-].
 pub const LAG_DOMINANCE: f64 = 3.0;
+/// A mode is lateral when the lateral motion holds at least this share of
+/// its energy; straight running is mirror-symmetric, so the share is 0 or 1
+/// to round-off [-].
+pub const LATERAL_SHARE: f64 = 0.5;
+/// An oscillation the wheels lead is their spin against the treads
+/// (relaxation) when the treads hold at least this share of its energy;
+/// without tread energy (no relaxed slips) it is the integrator's flip of a
+/// stiff spin mode (Im λ = π / horizon), named wheel spin [-].
+pub const TREAD_LAG_SHARE: f64 = 0.1;
 /// Imaginary parts below this count as a real eigenvalue [rad/s].
 pub const REAL_TOLERANCE: f64 = 1e-6;
 
-/// What a mode moves, made comparable across units.
+/// What a lateral mode moves, made comparable across units.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Participation {
     /// Roll angle [rad].
@@ -32,48 +44,19 @@ pub struct Participation {
     pub sideslip: f64,
     /// Lateral tire lag (relaxed tan α) [-].
     pub lateral_lag: f64,
-    /// Height of the main frame over the reference length [-].
-    pub bounce: f64,
-    /// Pitch angle [rad].
-    pub pitch: f64,
-    /// Suspension travel over the reference length [-].
-    pub suspension: f64,
-    /// Forward speed over the speed [-].
-    pub longitudinal: f64,
-    /// Wheel spin rates as slips (R θ̇ / V) [-].
-    pub spin: f64,
-    /// Longitudinal tire lag (relaxed λ) [-].
-    pub longitudinal_lag: f64,
 }
 
 impl Participation {
-    fn lateral(&self) -> f64 {
-        self.roll
-            .max(self.steer)
-            .max(self.sideslip)
-            .max(self.lateral_lag)
-    }
-    fn in_plane(&self) -> f64 {
-        self.bounce
-            .max(self.pitch)
-            .max(self.suspension)
-            .max(self.longitudinal)
-            .max(self.spin)
-            .max(self.longitudinal_lag)
+    fn mechanical(&self) -> f64 {
+        self.roll.max(self.steer).max(self.sideslip)
     }
 }
 
-/// Reference lengths and speed of the weighting.
+/// Reference speed of the weighting.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Weights {
     /// Speed of the operating point [m/s].
     pub speed: f64,
-    /// Length that turns heights and travels into angles (half the wheelbase) [m].
-    pub length: f64,
-    /// Rear wheel radius [m].
-    pub radius: f64,
-    /// Swingarm lever: wheel travel per swingarm radian [m].
-    pub swingarm_length: f64,
 }
 
 /// Eigenvector of the step-map Jacobian `phi` at its eigenvalue `mu`, by
@@ -95,7 +78,8 @@ pub fn eigenvector(phi: &DMatrix<f64>, mu: Complex<f64>) -> DVector<Complex<f64>
     x
 }
 
-/// Participation of an eigenvector `x` of continuous eigenvalue `lambda`.
+/// Lateral participation of an eigenvector `x` of continuous eigenvalue
+/// `lambda`: angles, and rates over |λ| as angles.
 pub fn participation(
     layout: &StateLayout,
     x: &DVector<Complex<f64>>,
@@ -116,42 +100,26 @@ pub fn participation(
             V => (&mut p.sideslip, a / v),
             YawRate => (&mut p.sideslip, a / ln),
             RearTanAlpha | FrontTanAlpha => (&mut p.lateral_lag, a),
-            Height => (&mut p.bounce, a / w.length),
-            W => (&mut p.bounce, a / ln / w.length),
-            Pitch => (&mut p.pitch, a),
-            PitchRate => (&mut p.pitch, a / ln),
-            Fork => (&mut p.suspension, a / w.length),
-            ForkRate => (&mut p.suspension, a / ln / w.length),
-            Swingarm => (&mut p.suspension, a * w.swingarm_length / w.length),
-            SwingarmRate => (&mut p.suspension, a * w.swingarm_length / ln / w.length),
-            U => (&mut p.longitudinal, a / v),
-            RearSpin | FrontSpin => (&mut p.spin, a * w.radius / v),
-            RearLambda | FrontLambda => (&mut p.longitudinal_lag, a),
+            _ => continue,
         };
         *slot = slot.max(value);
     }
     p
 }
 
+/// One eigenvalue to name: λ [1/s], its lateral participation and where
+/// its energy sits.
+pub type Raw = (Complex<f64>, Participation, Shares);
+
 /// Name every eigenvalue (one per conjugate pair, im ≥ 0).
-pub fn name_modes(raw: &[(Complex<f64>, Participation)]) -> Vec<Mode> {
+pub fn name_modes(raw: &[Raw]) -> Vec<Mode> {
     let mut modes = vec![Mode::Other; raw.len()];
     let hz = |l: &Complex<f64>| l.im / (2.0 * std::f64::consts::PI);
     let oscillatory = |l: &Complex<f64>| l.im > REAL_TOLERANCE;
-    let lateral = |p: &Participation| p.lateral() >= p.in_plane();
-    let lag_led = |p: &Participation| {
-        let lateral = p.roll.max(p.steer).max(p.sideslip);
-        let in_plane = p
-            .bounce
-            .max(p.pitch)
-            .max(p.suspension)
-            .max(p.spin)
-            .max(p.longitudinal);
-        p.lateral_lag > LAG_DOMINANCE * lateral || p.longitudinal_lag > LAG_DOMINANCE * in_plane
-    };
-    // Tire lag first: a mode the relaxed slips dominate.
-    for (i, (_, p)) in raw.iter().enumerate() {
-        if lag_led(p) {
+    let lateral = |s: &Shares| s.get(Group::Lateral) >= LATERAL_SHARE;
+    // Lateral tire lag first: a mode the relaxed lateral slips dominate.
+    for (i, (_, p, s)) in raw.iter().enumerate() {
+        if lateral(s) && p.lateral_lag > LAG_DOMINANCE * p.mechanical() {
             modes[i] = Mode::Relaxation;
         }
     }
@@ -161,10 +129,10 @@ pub fn name_modes(raw: &[(Complex<f64>, Participation)]) -> Vec<Mode> {
     let wobble = raw
         .iter()
         .enumerate()
-        .filter(|(i, (l, p))| {
-            free(*i, &modes) && lateral(p) && oscillatory(l) && hz(l) >= WOBBLE_MIN_HZ
+        .filter(|(i, (l, _, s))| {
+            free(*i, &modes) && lateral(s) && oscillatory(l) && hz(l) >= WOBBLE_MIN_HZ
         })
-        .filter(|(_, (_, p))| p.steer > p.roll)
+        .filter(|(_, (_, p, _))| p.steer > p.roll)
         .max_by(|a, b| a.1.0.im.total_cmp(&b.1.0.im))
         .map(|(i, _)| i);
     if let Some(i) = wobble {
@@ -173,7 +141,7 @@ pub fn name_modes(raw: &[(Complex<f64>, Participation)]) -> Vec<Mode> {
     let weave = raw
         .iter()
         .enumerate()
-        .filter(|(i, (l, p))| free(*i, &modes) && lateral(p) && oscillatory(l))
+        .filter(|(i, (l, _, s))| free(*i, &modes) && lateral(s) && oscillatory(l))
         .min_by(|a, b| a.1.0.im.total_cmp(&b.1.0.im))
         .map(|(i, _)| i);
     if let Some(i) = weave {
@@ -182,9 +150,9 @@ pub fn name_modes(raw: &[(Complex<f64>, Participation)]) -> Vec<Mode> {
     let capsize = raw
         .iter()
         .enumerate()
-        .filter(|(i, (l, p))| {
+        .filter(|(i, (l, p, s))| {
             free(*i, &modes)
-                && lateral(p)
+                && lateral(s)
                 && !oscillatory(l)
                 && l.re.abs() < FAST_REAL
                 && p.roll >= p.steer
@@ -194,31 +162,50 @@ pub fn name_modes(raw: &[(Complex<f64>, Participation)]) -> Vec<Mode> {
     if let Some(i) = capsize {
         modes[i] = Mode::Capsize;
     }
-    // In-plane: by the dominant motion.
-    for (i, (l, p)) in raw.iter().enumerate() {
-        if !free(i, &modes) || lateral(p) {
-            continue;
+    for (i, (l, _, s)) in raw.iter().enumerate() {
+        if !lateral(s) {
+            modes[i] = in_plane(oscillatory(l), s);
         }
-        let body = p.bounce.max(p.pitch);
-        modes[i] = if p.spin >= body.max(p.suspension).max(p.longitudinal) {
-            if l.re.abs() >= FAST_REAL {
-                Mode::WheelSpin
-            } else {
-                Mode::Longitudinal
-            }
-        } else if p.longitudinal >= body.max(p.suspension) {
-            Mode::Longitudinal
-        } else if p.suspension > body {
-            if oscillatory(l) {
-                Mode::WheelHop
-            } else {
-                Mode::Suspension
-            }
-        } else if p.bounce >= p.pitch {
-            Mode::Bounce
-        } else {
-            Mode::Pitch
-        };
     }
     modes
+}
+
+/// The in-plane motions that lead a mode, with their energy shares: the
+/// wheels' spin and tread count as one (the spin inertia oscillates against
+/// the tread's compliance), reported as [`Group::Spin`].
+fn leaders(s: &Shares) -> [(Group, f64); 6] {
+    [
+        (Group::Surge, s.get(Group::Surge)),
+        (Group::Heave, s.get(Group::Heave)),
+        (Group::Pitch, s.get(Group::Pitch)),
+        (Group::FrontTravel, s.get(Group::FrontTravel)),
+        (Group::RearTravel, s.get(Group::RearTravel)),
+        (Group::Spin, s.get(Group::Spin) + s.get(Group::Tread)),
+    ]
+}
+
+/// The name of an in-plane mode from the motion holding the largest share
+/// of its energy: surge longitudinal, heave bounce, pitch pitch, a
+/// suspension travel wheel hop (oscillatory) or suspension (real); the
+/// wheels relaxation when oscillatory with the treads holding at least
+/// [`TREAD_LAG_SHARE`] (the spin against the treads exists only with the
+/// tire lag) and, otherwise, wheel spin if the spin holds more than the
+/// treads, relaxation if not.
+fn in_plane(oscillatory: bool, s: &Shares) -> Mode {
+    let Some((lead, share)) = leaders(s).into_iter().max_by(|a, b| a.1.total_cmp(&b.1)) else {
+        return Mode::Other;
+    };
+    if share <= 0.0 {
+        return Mode::Other;
+    }
+    match lead {
+        Group::Surge => Mode::Longitudinal,
+        Group::Heave => Mode::Bounce,
+        Group::Pitch => Mode::Pitch,
+        Group::FrontTravel | Group::RearTravel if oscillatory => Mode::WheelHop,
+        Group::FrontTravel | Group::RearTravel => Mode::Suspension,
+        _ if oscillatory && s.get(Group::Tread) >= TREAD_LAG_SHARE => Mode::Relaxation,
+        _ if s.get(Group::Spin) >= s.get(Group::Tread) => Mode::WheelSpin,
+        _ => Mode::Relaxation,
+    }
 }

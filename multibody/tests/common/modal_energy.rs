@@ -19,9 +19,10 @@
 //! the group holding the largest share:
 //! heave → bounce, pitch → pitch, a travel → wheel hop (oscillatory) or
 //! suspension (real), surge → longitudinal, spin or tread → relaxation when
-//! oscillatory (the wheels' spin inertia against the treads' longitudinal
-//! compliance exists only with the tire lag) and, when real, wheel spin if
-//! the spin holds more than the tread, relaxation otherwise.
+//! oscillatory with the treads holding at least [`TREAD_LAG`] of it (the
+//! wheels' spin inertia against the treads' longitudinal compliance exists
+//! only with the tire lag) and, otherwise, wheel spin if the spin holds
+//! more than the tread, relaxation if not.
 
 use multibody::modes::Mode;
 use rapier3d_f64::na::{Complex, DMatrix, DVector};
@@ -31,6 +32,10 @@ use super::planar::{Linear, RATES, SLIPS, STATES};
 /// Imaginary parts above this make a mode oscillatory [rad/s] (the planar
 /// model's real eigenvalues come out with |Im λ| ≈ 1e-13).
 pub const OSCILLATORY_IM: f64 = 1e-6;
+/// An oscillation the wheels lead is their spin against the treads' compliance
+/// (relaxation) when the treads hold at least this share of its energy (the
+/// planar model's two such modes: 0.48 and 0.50) [-].
+pub const TREAD_LAG: f64 = 0.1;
 /// Inverse-iteration sweeps for an eigenvector (each gains a factor
 /// |λ − λ_next| / shift ≈ 1e10).
 const SWEEPS: usize = 3;
@@ -137,7 +142,9 @@ pub fn label(lambda: Complex<f64>, shares: &Shares) -> Mode {
         Group::Pitch => Mode::Pitch,
         Group::FrontTravel | Group::RearTravel if oscillatory => Mode::WheelHop,
         Group::FrontTravel | Group::RearTravel => Mode::Suspension,
-        Group::Spin | Group::Tread if oscillatory => Mode::Relaxation,
+        Group::Spin | Group::Tread if oscillatory && shares.get(Group::Tread) >= TREAD_LAG => {
+            Mode::Relaxation
+        }
         Group::Spin | Group::Tread => {
             if shares.get(Group::Spin) >= shares.get(Group::Tread) {
                 Mode::WheelSpin
