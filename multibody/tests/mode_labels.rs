@@ -60,7 +60,7 @@ fn machine_modes(dt_s: f64) -> Vec<MachineMode> {
     let mut m = common::machine(&config(dt_s));
     let nominal = jacobian::settle(&mut m, SPEED, Settings::default().settle_s).expect("settling");
     let a = about(&mut m, &nominal, &Settings::default()).expect("linearization");
-    let energy = ModalEnergy::of(&mut m, &nominal);
+    let energy = ModalEnergy::of(&mut m, &nominal.sets, &nominal.layout, &nominal.z);
     let n = a.layout.len();
     let phi = DMatrix::from_fn(n, n, |i, j| a.step_map[i][j]);
     let keep: Vec<usize> = (0..n)

@@ -25,8 +25,8 @@
 use rapier3d_f64::na::{Complex, DMatrix, DVector};
 use rapier3d_f64::prelude::RigidBodyHandle;
 
+use crate::engine::Sets;
 use crate::machine::Machine;
-use crate::modes::jacobian::Nominal;
 use crate::modes::state::{self, Component};
 use crate::observe::{BodyMass, View};
 
@@ -123,10 +123,10 @@ fn velocity(b: &BodyMass) -> [f64; BODY_ROWS] {
 }
 
 impl ModalEnergy {
-    /// The forms of machine `m` about its operating point `nominal`; the
-    /// machine is left set to the operating point.
-    pub fn of(m: &mut Machine, nominal: &Nominal) -> Self {
-        let layout = &nominal.layout;
+    /// The forms of machine `m` about its operating point: the reduced
+    /// state `z` in `layout` on the settled world `sets` (a
+    /// `jacobian::Nominal`'s); the machine is left set to it.
+    pub fn of(m: &mut Machine, sets: &Sets, layout: &state::StateLayout, z: &[f64]) -> Self {
         let rates: Vec<(usize, Group)> = layout
             .components
             .iter()
@@ -134,21 +134,21 @@ impl ModalEnergy {
             .filter_map(|(i, &c)| group(c).map(|g| (i, g)))
             .collect();
         let n = rates.len();
-        state::set(m, &nominal.sets, layout, &nominal.z);
+        state::set(m, sets, layout, z);
         let base: Vec<[f64; BODY_ROWS]> = m.masses().iter().map(velocity).collect();
         // Velocity Jacobian of every body: 6 rows per body, one column per rate.
         let mut jac = DMatrix::zeros(BODY_ROWS * base.len(), n);
         for (col, &(i, _)) in rates.iter().enumerate() {
-            let mut z = nominal.z.clone();
-            z[i] += 1.0;
-            state::set(m, &nominal.sets, layout, &z);
+            let mut zi = z.to_vec();
+            zi[i] += 1.0;
+            state::set(m, sets, layout, &zi);
             for (b, body) in m.masses().iter().enumerate() {
                 for (r, (x, x0)) in velocity(body).iter().zip(&base[b]).enumerate() {
                     jac[(BODY_ROWS * b + r, col)] = x - x0;
                 }
             }
         }
-        state::set(m, &nominal.sets, layout, &nominal.z);
+        state::set(m, sets, layout, z);
         let bodies = m.masses();
         let mut mass = DMatrix::zeros(n, n);
         for (b, body) in bodies.iter().enumerate() {

@@ -208,7 +208,7 @@ pub fn about(
     let horizon = (h / dt).round().max(1.0) * dt;
     let phi = jacobian::step_map_jacobian(m, nominal, horizon, p)?;
     let weights = Weights { speed };
-    let energy = energy::ModalEnergy::of(m, nominal);
+    let energy = energy::ModalEnergy::of(m, &nominal.sets, &nominal.layout, &nominal.z);
     let mut raw: Vec<naming::Raw> = phi
         .complex_eigenvalues()
         .iter()

@@ -14,8 +14,8 @@ use crate::modes::state::{Component, StateLayout};
 /// Oscillatory lateral modes above this frequency with steer dominating
 /// are wobble [Hz] (as the symbolic model).
 pub const WOBBLE_MIN_HZ: f64 = 4.0;
-/// Real modes faster than this are wheel-spin or other fast modes [1/s]
-/// (as the symbolic model).
+/// Real lateral modes faster than this are not capsize [1/s] (as the
+/// symbolic model, whose faster real modes are wheel spin or other).
 pub const FAST_REAL: f64 = 20.0;
 /// A lateral mode is tire lag when its relaxed slips exceed this many times
 /// its mechanical motion (the slips a mechanical mode drives are of the
