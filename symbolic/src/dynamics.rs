@@ -52,12 +52,18 @@ fn evaluate_generated<S: Scalar>(
         Family::Thin => generated::thin::evaluate(k.try_into().ok()?, &concat([q, qd]), &mut ev),
         Family::Toroidal => generated::toroidal::evaluate(
             k.try_into().ok()?,
-            &concat([q, qd, &[pitch::start(m, q[PHI], q[DELTA])]]),
+            &concat([q, qd, &[pitch_input(m, q)]]),
             &mut ev,
         ),
     }
     *out = Some(ev);
     slot
+}
+
+/// The toroidal families' last input: the f64 Newton's pitch μ0 at q [rad]
+/// ([`pitch::start`], NaN when it fails, as on the AD path).
+fn pitch_input(m: &Model, q: &[f64; N_DOF]) -> f64 {
+    pitch::start(m, q[PHI], q[DELTA])
 }
 
 /// The inputs of a generated function: the blocks one after the other (their
@@ -139,12 +145,12 @@ fn rhs_generated<S: Scalar>(
         }
         RhsFamily::Toroidal => generated::toroidal_rhs::evaluate(
             k.try_into().ok()?,
-            &concat([q, qd, qi, &[pitch::start(m, q[PHI], q[DELTA])]]),
+            &concat([q, qd, qi, &[pitch_input(m, q)]]),
             &mut r,
         ),
         RhsFamily::ToroidalTransfer => generated::toroidal_transfer_rhs::evaluate(
             k.try_into().ok()?,
-            &concat([q, qd, qi, &[pitch::start(m, q[PHI], q[DELTA])]]),
+            &concat([q, qd, qi, &[pitch_input(m, q)]]),
             &mut r,
         ),
     }

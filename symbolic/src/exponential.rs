@@ -37,6 +37,7 @@ use num_dual::DualSVec64;
 
 use crate::coords::N_DOF;
 use crate::dynamics::state_derivative;
+use crate::integrate::error_norm;
 use crate::multistep::{Entry, MAX_INTERVAL_S, input_vector};
 use crate::phi::phi_functions;
 use crate::{Inputs, Model};
@@ -166,12 +167,7 @@ impl ExponentialAdams {
         let x0 = SVector::from(*x);
         let x1 = x0 + l.p1 * f[0] + l.p2 * d1 + l.p3 * d2;
         let e = l.p4 * d3;
-        let mut err = 0.0;
-        for i in 0..NX {
-            let sc = tol.atol + tol.rtol * x0[i].abs().max(x1[i].abs());
-            err += (e[i] / sc).powi(2);
-        }
-        let err = (err / NX as f64).sqrt();
+        let err = error_norm(|i| e[i], x0.as_slice(), x1.as_slice(), tol.rtol, tol.atol);
         if !(err <= 1.0 && x1.iter().all(|v| v.is_finite())) {
             return None;
         }

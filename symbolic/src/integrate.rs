@@ -115,6 +115,18 @@ fn finite<const N: usize>(x: &[f64; N]) -> bool {
     x.iter().all(|v| v.is_finite())
 }
 
+/// The step-size controller's error norm (Hairer, Nørsett, Wanner, eq.
+/// II.4.11): the RMS of the local error estimate `e(i)` over the scale
+/// atol + rtol max(|y0|, |y1|) of a step from `y0` to `y1` [-].
+pub fn error_norm(e: impl Fn(usize) -> f64, y0: &[f64], y1: &[f64], rtol: f64, atol: f64) -> f64 {
+    let mut err = 0.0;
+    for i in 0..y0.len() {
+        let sc = atol + rtol * y0[i].abs().max(y1[i].abs());
+        err += (e(i) / sc).powi(2);
+    }
+    (err / y0.len() as f64).sqrt()
+}
+
 // Dormand–Prince 5(4) tableau (Dormand & Prince 1980; Hairer, Nørsett, Wanner, Table 5.2).
 const A21: f64 = 1.0 / 5.0;
 const A31: f64 = 3.0 / 40.0;
@@ -275,13 +287,10 @@ fn dormand_prince<const N: usize>(
         let mut err = 0.0;
         let mut ok = finite(&yn) && finite(&k7);
         if ok {
-            for i in 0..N {
-                let e = hs
-                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-                let sc = s.atol + s.rtol * y[i].abs().max(yn[i].abs());
-                err += (e / sc).powi(2);
-            }
-            err = (err / N as f64).sqrt();
+            let e = |i: usize| {
+                hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
+            };
+            err = error_norm(e, &y, &yn, s.rtol, s.atol);
             ok = err.is_finite();
         }
         if ok && err <= 1.0 {

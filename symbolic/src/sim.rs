@@ -341,12 +341,9 @@ impl<'m> Simulator<'m> {
         let x0 = flatten(&self.state);
         let fixed = match (config.stepping, config.integrator) {
             (Stepping::AdamsBashforth, _) => self.history.step(&x0, inputs, dt),
-            (Stepping::ExponentialAdams, Integrator::DormandPrince { rtol, atol, .. })
-                if dt <= crate::multistep::MAX_INTERVAL_S =>
-            {
-                self.exponential
-                    .step(&x0, inputs, dt, Tolerance { rtol, atol })
-            }
+            (Stepping::ExponentialAdams, Integrator::DormandPrince { rtol, atol, .. }) => self
+                .exponential
+                .step(&x0, inputs, dt, Tolerance { rtol, atol }),
             _ => None,
         };
         let result = match fixed {
