@@ -6,6 +6,7 @@
 //!
 //! | room | holds |
 //! |---|---|
+//! | [`catalogue`] | every model by name ([`ModelId`]) and the one way to build and run it |
 //! | [`scenario`] | what is asked: the [`Manoeuvre`] file, [`Profile`]s, the [`Rider`], the road, sweeps, ranges, budgets |
 //! | [`observation`] | the signals every plant reports |
 //! | [`plant`] | the [`Plant`] trait, the symbolic and multibody adapters, the control tick |
@@ -21,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod catalogue;
 pub mod observation;
 pub mod overrides;
 pub mod parallel;
@@ -33,6 +35,7 @@ pub mod single_run;
 pub mod suite;
 pub mod sweep_plan;
 
+pub use catalogue::ModelId;
 pub use observation::{Observation, WheelSignals};
 pub use plant::controls::Controls;
 pub use plant::multibody_plant::MultibodyPlant;

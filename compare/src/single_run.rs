@@ -2,34 +2,27 @@
 //! metrics of `awd compare`, for callers that hold a [`Vehicle`] and a
 //! [`Manoeuvre`] rather than files (parameter sweeps, the Python package).
 //!
-//! The run goes through [`Suite::run`] with a one-entry suite, so its
-//! samples, status and metrics are those the CLI reports for the same
-//! inputs; the symbolic model's tire shape follows the manoeuvre's
-//! `tire_shape` as in `awd simulate`.
+//! The run goes through [`Suite::run`] with a one-entry suite (no suite-level
+//! analyses), so its samples, status and metrics are those the CLI reports
+//! for the same inputs; the model is built by the catalogue
+//! ([`crate::catalogue`]) as in `awd simulate`.
 
 use std::path::Path;
 
-use symbolic::sim::SimConfig;
-use symbolic::{Options, TireShape};
 use vehicle::Vehicle;
 
+use crate::catalogue::{ModelId, UnknownModel};
 use crate::run::RunResult;
 use crate::scenario::budget::{self, BudgetError};
 use crate::scenario::manoeuvre::Manoeuvre;
-use crate::suite::{
-    self as suite, CaseComparison, CaseSummary, Entry, MULTIBODY, MULTIBODY_EQUIVALENT, Suite,
-    SuiteConfig,
-};
+use crate::suite::{self as suite, CaseComparison, CaseSummary, Entry, Suite, SuiteConfig};
 
 /// Why a run could not start.
 #[derive(Debug, thiserror::Error)]
 pub enum SingleRunError {
-    /// The model name is not one of [`suite::MODELS`].
-    #[error("unknown model `{name}`; known: {}", suite::MODELS.join(", "))]
-    UnknownModel {
-        /// The name given.
-        name: String,
-    },
+    /// The model name is not in the catalogue.
+    #[error(transparent)]
+    UnknownModel(#[from] UnknownModel),
     /// The run would exceed a run-size budget.
     #[error(transparent)]
     Budget(#[from] BudgetError),
@@ -47,37 +40,22 @@ pub struct SingleRun {
     pub case: CaseSummary,
 }
 
-/// The suite configuration of `models` on `vehicle_file`, with the
-/// symbolic options `awd simulate` uses for `m` (thin unless the
-/// manoeuvre asks for toroidal tires); no root locus.
+/// The suite configuration of `models` on `vehicle_file`: the workbench's
+/// options of the paper's model, no root locus, no family table.
 fn config(vehicle_file: &Path, m: &Manoeuvre, models: &[&str]) -> SuiteConfig {
-    let symbolic_options = match m.tire_shape.unwrap_or_default() {
-        TireShape::Thin => Options::default(),
-        TireShape::Toroidal => Options::toroidal(),
-    };
     SuiteConfig {
-        vehicle_file: vehicle_file.to_path_buf(),
-        manoeuvre_files: vec![Path::new(&m.name).to_path_buf()],
         models: models.iter().map(|s| s.to_string()).collect(),
-        symbolic_options,
-        sim: SimConfig::default(),
-        root_locus_speeds_mps: Vec::new(),
-        multibody_root_locus_speeds_mps: Vec::new(),
+        ..SuiteConfig::single(vehicle_file, Path::new(&m.name))
     }
 }
 
 /// Refuse what `awd simulate` refuses before running `m` on `model`.
 fn check(m: &Manoeuvre, model: &str) -> Result<(), SingleRunError> {
-    if !suite::MODELS.contains(&model) {
-        return Err(SingleRunError::UnknownModel {
-            name: model.to_string(),
-        });
-    }
-    let multibody = model == MULTIBODY || model == MULTIBODY_EQUIVALENT;
-    if !multibody {
+    let id = ModelId::from_name(model)?;
+    if !id.is_multibody() {
         crate::scenario::manoeuvre::refuse_for_symbolic(m).map_err(SingleRunError::Refused)?;
     }
-    budget::check(m, multibody.then_some(multibody::Config::default().dt_s))?;
+    budget::check(m, id.multibody_config().map(|c| c.dt_s))?;
     Ok(())
 }
 
@@ -92,7 +70,7 @@ fn suite(vehicle: &Vehicle, vehicle_file: &Path, m: &Manoeuvre, models: &[&str])
     }
 }
 
-/// Run `m` on the model named `model` (one of [`suite::MODELS`]);
+/// Run `m` on the catalogue model named `model` ([`ModelId`]);
 /// `vehicle_file` names the vehicle in the outputs. A run that fails
 /// (capsized, diverged, …) is a result with that status, not an error.
 pub fn simulate(

@@ -115,25 +115,25 @@ pub fn linearize_json(
             "argument `speeds`: give at least one speed",
         ));
     }
-    let options = tire_options(tire_shape)?;
-    let multibody_config = match model {
-        "symbolic" => None,
-        "multibody" => Some(multibody::Config::default()),
-        "multibody_equivalent" => Some(multibody::Config::equivalent()),
-        "multibody_torus_equivalent" => Some(multibody::Config::equivalent_torus()),
-        other => {
-            return Err(InputError::new_err(format!(
-                "argument `model` = {other}: one of symbolic, multibody, multibody_equivalent, multibody_torus_equivalent"
-            )));
-        }
-    };
+    let id = compare::ModelId::from_name(model)
+        .map_err(|e| InputError::new_err(format!("argument `model`: {e}")))?;
+    let multibody_config = id.multibody_config();
     if multibody_config.is_some() && tire_shape != "thin" {
         return Err(InputError::new_err(
-            "argument `tire_shape` applies to model symbolic only",
+            "argument `tire_shape` applies to the symbolic models only",
         ));
     }
+    // A toroidal tire shape on the paper's model is the catalogue's
+    // `symbolic_toroidal_static`; the other symbolic models carry their own.
+    let id = match (id, tire_options(tire_shape)?.tire_shape) {
+        (compare::ModelId::Symbolic, symbolic::TireShape::Toroidal) => {
+            compare::ModelId::SymbolicToroidalStatic
+        }
+        (id, _) => id,
+    };
+    let options = id.symbolic_options(Options::default()).unwrap_or_default();
     let v = vehicle.inner.clone();
-    let name = model.to_string();
+    let name = id.name().to_string();
     let report = py.detach(move || {
         let speeds = match &multibody_config {
             None => {

@@ -104,8 +104,9 @@ fn residual<S: Scalar>(m: &Model, t: &TrimTarget, z: &[S; N]) -> [S; N] {
     let ev = dynamics::evaluate(m, &q, &qd);
     let (mut rhs, _) = dynamics::generalized_forces(m, &q, &qd, &ev, &Inputs::default());
     rhs[DELTA] += z[5];
-    rhs[THETA_R] -= z[6] * (1.0 - t.front_split);
-    rhs[THETA_F] -= z[6] * t.front_split;
+    let (tau_rear, tau_front) = vehicle::split_drive(z[6], t.front_split);
+    rhs[THETA_R] -= tau_rear;
+    rhs[THETA_F] -= tau_front;
     let r = S::from(t.yaw_rate);
     let mut qdd = [S::zero(); N_DOF];
     qdd[X] = -r * qd[Y];
@@ -243,9 +244,10 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
     }
     let (q, qd) = state_of(target, &z);
     let state = State { q, qd };
+    let (tau_rear, tau_front) = vehicle::split_drive(z[6], target.front_split);
     let inputs = Inputs {
-        tau_rear: z[6] * (1.0 - target.front_split),
-        tau_front: z[6] * target.front_split,
+        tau_rear,
+        tau_front,
         tau_steer: z[5],
     };
     let obs = observe(model, 0.0, &state, &inputs);

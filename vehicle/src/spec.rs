@@ -5,6 +5,7 @@
 //! `fixtures/vehicles/paper_awd.toml`; its values are representative, not the
 //! paper's (its Tables 4–5 are missing from the seed).
 
+use crate::scalar::Scalar;
 use serde::{Deserialize, Serialize};
 
 pub use crate::axle::{Axle, WheelId};
@@ -132,6 +133,13 @@ pub struct Aero {
 pub struct Drive {
     /// Front share ξ of the total wheel drive torque: τwf = ξ τ, τwr = (1 − ξ) τ [-].
     pub front_split: f64,
+}
+
+/// Rear and front shares of a total wheel drive torque `total` [N m] under
+/// the front split `xi` [-]: (τwr, τwf) = ((1 − ξ) τ, ξ τ) [N m]. The one
+/// place the split is written; generic so the trim differentiates through it.
+pub fn split_drive<S: Scalar>(total: S, xi: f64) -> (S, S) {
+    (total * (1.0 - xi), total * xi)
 }
 
 impl Vehicle {

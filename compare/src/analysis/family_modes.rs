@@ -8,7 +8,8 @@ use serde::{Deserialize, Serialize};
 use symbolic::{Model, Options};
 use vehicle::Vehicle;
 
-use crate::analysis::steady_family::{MEMBERS, Member};
+use crate::analysis::steady_family::MEMBERS;
+use crate::catalogue::Engine;
 
 /// The modes the report compares across models.
 pub const COMPARED_MODES: [&str; 3] = ["capsize", "weave", "wobble"];
@@ -88,23 +89,9 @@ pub fn family_modes(vehicle: &Vehicle, thin: Options, speed: f64) -> Vec<ModelMo
     MEMBERS
         .par_iter()
         .map(|&member| {
-            let result = match member {
-                Member::SymbolicThin => symbolic_modes(vehicle, thin, speed),
-                Member::SymbolicToroidalStatic => symbolic_modes(
-                    vehicle,
-                    crate::analysis::steady_family::toroidal_static_options(thin),
-                    speed,
-                ),
-                Member::SymbolicToroidal => symbolic_modes(
-                    vehicle,
-                    crate::analysis::steady_family::toroidal_options(thin),
-                    speed,
-                ),
-                m => multibody_modes(
-                    vehicle,
-                    &crate::analysis::steady_family::multibody_config(m),
-                    speed,
-                ),
+            let result = match member.engine(thin) {
+                Engine::Symbolic(options) => symbolic_modes(vehicle, options, speed),
+                Engine::Multibody(config) => multibody_modes(vehicle, &config, speed),
             };
             let (modes, status) = match result {
                 Ok(m) => (m, crate::run::STATUS_OK.to_string()),

@@ -7,6 +7,7 @@ use symbolic::linearize::Mode;
 use vehicle::Vehicle;
 
 use crate::analysis::root_locus::RootLocusPoint;
+use crate::catalogue::ModelId;
 use crate::parallel::parallel_map;
 
 /// Speeds of the multibody root locus [m/s]: fewer than the symbolic's,
@@ -14,22 +15,12 @@ use crate::parallel::parallel_map;
 pub const MULTIBODY_LOCUS_SPEEDS_MPS: [f64; 10] =
     [4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 25.0, 30.0, 40.0];
 
-/// Names of the multibody models of the locus, as in `summary.json`.
-pub const MULTIBODY_LOCUS_MODELS: [&str; 3] = [
-    "multibody_equivalent",
-    "multibody_torus_equivalent",
-    "multibody",
+/// The multibody models of the locus, in figure order.
+pub const MULTIBODY_LOCUS_MODELS: [ModelId; 3] = [
+    ModelId::MultibodyEquivalent,
+    ModelId::MultibodyTorusEquivalent,
+    ModelId::Multibody,
 ];
-
-/// The configuration of a multibody locus model (None: unknown name).
-pub fn locus_config(model: &str) -> Option<multibody::Config> {
-    match model {
-        "multibody_equivalent" => Some(multibody::Config::equivalent()),
-        "multibody_torus_equivalent" => Some(multibody::Config::equivalent_torus()),
-        "multibody" => Some(multibody::Config::default()),
-        _ => None,
-    }
-}
 
 /// One model's root locus.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -62,13 +53,15 @@ pub fn multibody_root_locus(vehicle: &Vehicle, speeds: &[f64]) -> Vec<ModelLocus
         .flat_map(|i| speeds.iter().map(move |&v| (i, v)))
         .collect();
     let results = parallel_map(&jobs, |_, &(i, v)| {
-        let config = locus_config(MULTIBODY_LOCUS_MODELS[i]).expect("known model");
+        let config = MULTIBODY_LOCUS_MODELS[i]
+            .multibody_config()
+            .ok_or_else(|| format!("{} is not a multibody model", MULTIBODY_LOCUS_MODELS[i]))?;
         multibody::modes::straight(vehicle, &config, v).map_err(|e| e.to_string())
     });
     MULTIBODY_LOCUS_MODELS
         .iter()
         .enumerate()
-        .map(|(i, name)| {
+        .map(|(i, id)| {
             let mut points = Vec::new();
             let mut failures = Vec::new();
             for ((_, v), r) in jobs.iter().zip(&results).filter(|((k, _), _)| *k == i) {
@@ -85,7 +78,7 @@ pub fn multibody_root_locus(vehicle: &Vehicle, speeds: &[f64]) -> Vec<ModelLocus
                 }
             }
             ModelLocus {
-                model: name.to_string(),
+                model: id.name().to_string(),
                 points,
                 failures,
             }

@@ -13,6 +13,7 @@ use symbolic::trim::{TrimTarget, solve};
 use symbolic::{Model, Options};
 use vehicle::Vehicle;
 
+use crate::catalogue::{Engine, ModelId};
 use crate::plant::multibody_plant::MultibodyPlant;
 use crate::run::{RunResult, Sample, run};
 use crate::scenario::manoeuvre::Manoeuvre;
@@ -23,87 +24,8 @@ pub const FAMILY_DURATION_S: f64 = 60.0;
 /// Averaging window at the end of the multibody runs [s].
 pub const FAMILY_WINDOW_S: f64 = 20.0;
 
-/// A member of the family: name and what it is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Member {
-    /// The paper's model: thin discs.
-    SymbolicThin,
-    /// The Lagrangian model with toroidal tires and the exact front contact,
-    /// constant static loads in the tire law.
-    SymbolicToroidalStatic,
-    /// The same with the quasi-static load transfer in the tire law.
-    SymbolicToroidal,
-    /// The multibody's equivalence configuration (thin, stiff tires).
-    MultibodyEquivalent,
-    /// The equivalence configuration with the toroidal crown radii kept.
-    MultibodyTorusEquivalent,
-    /// The full machine: suspensions, toroidal tires, PAC-MC, relaxation.
-    Multibody,
-}
-
-/// The family in table order.
-pub const MEMBERS: [Member; 6] = [
-    Member::SymbolicThin,
-    Member::MultibodyEquivalent,
-    Member::SymbolicToroidalStatic,
-    Member::MultibodyTorusEquivalent,
-    Member::SymbolicToroidal,
-    Member::Multibody,
-];
-
-/// The suite's symbolic options with toroidal tires and the exact front
-/// contact (pitch), loads as in `thin`: the counterpart of
-/// `multibody::Config::equivalent_torus`.
-pub fn toroidal_static_options(thin: Options) -> Options {
-    Options {
-        tire_shape: symbolic::TireShape::Toroidal,
-        front_contact: symbolic::FrontContact::Exact,
-        ..thin
-    }
-}
-
-/// [`toroidal_static_options`] with the quasi-static load transfer in the
-/// tire law (`LoadModel::QuasiStaticTransfer`): the simple model with the
-/// richer machine's tire width and load transfer, the one the suite
-/// compares with the full machine (`symbolic_toroidal`).
-pub fn toroidal_options(thin: Options) -> Options {
-    Options {
-        loads: symbolic::LoadModel::QuasiStaticTransfer,
-        ..toroidal_static_options(thin)
-    }
-}
-
-impl Member {
-    /// The model's name in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Member::SymbolicThin => "symbolic",
-            Member::SymbolicToroidalStatic => "symbolic_toroidal_static",
-            Member::SymbolicToroidal => "symbolic_toroidal",
-            Member::MultibodyEquivalent => "multibody_equivalent",
-            Member::MultibodyTorusEquivalent => "multibody_torus_equivalent",
-            Member::Multibody => "multibody",
-        }
-    }
-
-    /// What differs from the paper's model, in a few words.
-    pub fn physics(self) -> &'static str {
-        match self {
-            Member::SymbolicThin => "thin discs, 7 DOF (the paper's model)",
-            Member::SymbolicToroidalStatic => {
-                "toroidal tires, exact front contact (pitch), static loads, 7 DOF"
-            }
-            Member::SymbolicToroidal => {
-                "toroidal tires, exact front contact, quasi-static load transfer, 7 DOF"
-            }
-            Member::MultibodyEquivalent => "thin stiff tires, suspension locked, paper's law",
-            Member::MultibodyTorusEquivalent => {
-                "toroidal stiff tires, suspension locked, paper's law, drag at its centre of pressure"
-            }
-            Member::Multibody => "toroidal tires, suspensions, PAC-MC, relaxation, dynamic loads",
-        }
-    }
-}
+/// The family in table order: every model of the catalogue.
+pub const MEMBERS: [ModelId; 6] = ModelId::ALL;
 
 /// A mean over the averaging window with its spread.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -156,7 +78,7 @@ fn exact(x: f64) -> Option<Steady> {
 
 fn symbolic_row(
     vehicle: &Vehicle,
-    member: Member,
+    member: ModelId,
     options: Options,
     point: (f64, f64),
 ) -> FamilyRow {
@@ -182,7 +104,7 @@ fn symbolic_row(
     row
 }
 
-fn empty_row(member: Member, method: &str) -> FamilyRow {
+fn empty_row(member: ModelId, method: &str) -> FamilyRow {
     FamilyRow {
         model: member.name().to_string(),
         physics: member.physics().to_string(),
@@ -212,20 +134,16 @@ fn steady(samples: &[Sample], from_s: f64, f: impl Fn(&Sample) -> f64) -> Option
     })
 }
 
-/// The multibody configuration of a multibody member (the full machine otherwise).
-pub fn multibody_config(member: Member) -> multibody::Config {
-    match member {
-        Member::MultibodyEquivalent => multibody::Config::equivalent(),
-        Member::MultibodyTorusEquivalent => multibody::Config::equivalent_torus(),
-        _ => multibody::Config::default(),
-    }
-}
-
-fn multibody_row(vehicle: &Vehicle, member: Member, manoeuvre: &Manoeuvre) -> FamilyRow {
+fn multibody_row(
+    vehicle: &Vehicle,
+    member: ModelId,
+    config: &multibody::Config,
+    manoeuvre: &Manoeuvre,
+) -> FamilyRow {
     let mut row = empty_row(member, "closed_loop_run");
     let mut m = manoeuvre.clone();
     m.duration_s = m.duration_s.max(FAMILY_DURATION_S);
-    let mut plant = match MultibodyPlant::new(vehicle, &multibody_config(member), &m.initial) {
+    let mut plant = match MultibodyPlant::new(vehicle, config, &m.initial) {
         Ok(p) => p,
         Err(e) => {
             row.status = format!("not started: {e}");
@@ -260,15 +178,9 @@ pub fn table(vehicle: &Vehicle, steady_turn: &Manoeuvre, thin: Options) -> Optio
     Some(
         MEMBERS
             .par_iter()
-            .map(|&member| match member {
-                Member::SymbolicThin => symbolic_row(vehicle, member, thin, point),
-                Member::SymbolicToroidalStatic => {
-                    symbolic_row(vehicle, member, toroidal_static_options(thin), point)
-                }
-                Member::SymbolicToroidal => {
-                    symbolic_row(vehicle, member, toroidal_options(thin), point)
-                }
-                _ => multibody_row(vehicle, member, steady_turn),
+            .map(|&member| match member.engine(thin) {
+                Engine::Symbolic(options) => symbolic_row(vehicle, member, options, point),
+                Engine::Multibody(config) => multibody_row(vehicle, member, &config, steady_turn),
             })
             .collect(),
     )

@@ -3,17 +3,16 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use clap::Args;
-use symbolic::{Model, linearize};
+use symbolic::{Model, Options, linearize};
 use vehicle::Vehicle;
 
+use compare::ModelId;
 use compare::analysis::modal_report::{ModalReport, SpeedModes};
 
-use super::{
-    DEFAULT_VEHICLE, ModelKind, Outcome, TireShapeArg, check_arg, load_vehicle, print_json,
-    symbolic_options,
-};
+use super::model_arg::{ModelArg, multibody_alias, tire_shape_alias};
+use super::{DEFAULT_VEHICLE, Outcome, TireShapeArg, check_arg, load_vehicle, print_json};
 
 #[derive(Debug, Args)]
 pub(crate) struct LinearizeArgs {
@@ -33,16 +32,18 @@ pub(crate) struct LinearizeArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub(crate) json: bool,
-    /// Tire cross-section of the symbolic model.
-    #[arg(long, value_enum, default_value_t = TireShapeArg::Thin)]
-    pub(crate) tire_shape: TireShapeArg,
-    /// Which model to linearize (the multibody numerically, from its step map).
-    #[arg(long, value_enum, default_value = "symbolic")]
-    pub(crate) model: ModelKind,
-    /// Multibody only: the equivalence configuration (thin tires).
+    /// With `--model symbolic`: tire cross-section (toroidal: `--model
+    /// symbolic_toroidal_static`).
+    #[arg(long, value_enum)]
+    pub(crate) tire_shape: Option<TireShapeArg>,
+    /// Which catalogue model to linearize (the symbolic ones by their exact
+    /// Jacobian, the multibody ones numerically, from their step map).
+    #[arg(long, value_enum, default_value_t = ModelArg(ModelId::Symbolic))]
+    pub(crate) model: ModelArg,
+    /// With `--model multibody`: `--model multibody_equivalent`.
     #[arg(long, conflicts_with = "torus_equivalent")]
     pub(crate) equivalent: bool,
-    /// Multibody only: the equivalence configuration with toroidal tires.
+    /// With `--model multibody`: `--model multibody_torus_equivalent`.
     #[arg(long)]
     pub(crate) torus_equivalent: bool,
 }
@@ -56,14 +57,16 @@ pub(crate) fn cmd_linearize(a: &LinearizeArgs) -> Result<Outcome> {
             "every speed must be a positive number",
         )?;
     }
+    let id = multibody_alias(a.model.0, a.equivalent, a.torus_equivalent)?;
+    let id = tire_shape_alias(id, a.tire_shape.map(Into::into))?;
     let vehicle = load_vehicle(&a.vehicle)?;
-    if a.model == ModelKind::Multibody {
-        return linearize_multibody(a, &vehicle);
-    }
-    if a.equivalent || a.torus_equivalent {
-        bail!("--equivalent and --torus-equivalent apply to --model multibody only");
-    }
-    let model = Model::new(&vehicle, symbolic_options(a.tire_shape.into()));
+    let (Some(options), None) = (
+        id.symbolic_options(Options::default()),
+        id.multibody_config(),
+    ) else {
+        return linearize_multibody(a, id, &vehicle);
+    };
+    let model = Model::new(&vehicle, options);
     let mut speeds = Vec::with_capacity(a.speeds.len());
     let mut outcome = Outcome::Ok;
     for &v in &a.speeds {
@@ -82,7 +85,7 @@ pub(crate) fn cmd_linearize(a: &LinearizeArgs) -> Result<Outcome> {
         }
     }
     let report = ModalReport {
-        model: ModelKind::Symbolic.name().to_string(),
+        model: id.name().to_string(),
         speeds,
         warnings: Vec::new(),
     };
@@ -94,18 +97,13 @@ pub(crate) fn cmd_linearize(a: &LinearizeArgs) -> Result<Outcome> {
     Ok(outcome)
 }
 
-/// `awd linearize --model multibody`: the rapier machine's own modes.
-pub(crate) fn linearize_multibody(a: &LinearizeArgs, vehicle: &Vehicle) -> Result<Outcome> {
-    let (config, name) = if a.equivalent {
-        (multibody::Config::equivalent(), "multibody_equivalent")
-    } else if a.torus_equivalent {
-        (
-            multibody::Config::equivalent_torus(),
-            "multibody_torus_equivalent",
-        )
-    } else {
-        (multibody::Config::default(), "multibody")
-    };
+/// `awd linearize` of a multibody model: the rapier machine's own modes.
+pub(crate) fn linearize_multibody(
+    a: &LinearizeArgs,
+    id: ModelId,
+    vehicle: &Vehicle,
+) -> Result<Outcome> {
+    let config = id.multibody_config().unwrap_or_default();
     // The split's adjustments, once: every speed's machine has the same.
     let warnings = multibody::Machine::new(vehicle, &config)
         .map(|m| m.split().warnings())
@@ -127,7 +125,7 @@ pub(crate) fn linearize_multibody(a: &LinearizeArgs, vehicle: &Vehicle) -> Resul
         }
     }
     let report = ModalReport {
-        model: name.to_string(),
+        model: id.name().to_string(),
         speeds,
         warnings,
     };

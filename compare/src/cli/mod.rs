@@ -4,6 +4,7 @@
 
 mod compare;
 mod linearize;
+mod model_arg;
 mod regress;
 mod reproduce;
 mod simulate;
@@ -18,7 +19,6 @@ use anyhow::{Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
-use symbolic::Options;
 use vehicle::Vehicle;
 
 use ::compare::Manoeuvre;
@@ -117,32 +117,6 @@ impl From<TireShapeArg> for symbolic::TireShape {
         match t {
             TireShapeArg::Thin => symbolic::TireShape::Thin,
             TireShapeArg::Toroidal => symbolic::TireShape::Toroidal,
-        }
-    }
-}
-
-/// Symbolic options for a tire shape: the default (thin) or `Options::toroidal()`.
-pub(crate) fn symbolic_options(shape: symbolic::TireShape) -> Options {
-    match shape {
-        symbolic::TireShape::Thin => Options::default(),
-        symbolic::TireShape::Toroidal => Options::toroidal(),
-    }
-}
-
-/// Which model runs the manoeuvre.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub(crate) enum ModelKind {
-    /// The paper's 7-DOF Lagrangian model.
-    Symbolic,
-    /// The rapier3d-f64 multibody reference machine.
-    Multibody,
-}
-
-impl ModelKind {
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            ModelKind::Symbolic => "symbolic",
-            ModelKind::Multibody => "multibody",
         }
     }
 }

@@ -3,30 +3,28 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use clap::Args;
 use serde::Serialize;
-use symbolic::Model;
-use symbolic::sim::SimConfig;
-use vehicle::Vehicle;
 
-use compare::plant::multibody_plant::MultibodyPlant;
+use compare::catalogue::{self, ModelId, Setup};
 use compare::report::output::{self, SUMMARY_FILE};
 use compare::report::staging::Staging;
-use compare::run::{self, RunSummary};
+use compare::run::RunSummary;
 use compare::scenario::{budget, manoeuvre};
-use compare::{Manoeuvre, RunResult, symbolic_plant_for};
+use compare::{Manoeuvre, RunResult};
+use vehicle::Vehicle;
 
+use super::model_arg::{ModelArg, multibody_alias, tire_shape_alias};
 use super::{
-    DEFAULT_VEHICLE, ModelKind, Outcome, TireShapeArg, load_vehicle, outcome_of, print_json,
-    progress_bar, symbolic_options,
+    DEFAULT_VEHICLE, Outcome, TireShapeArg, load_vehicle, outcome_of, print_json, progress_bar,
 };
 
 #[derive(Debug, Args)]
 pub(crate) struct SimulateArgs {
-    /// Model to run.
-    #[arg(long, value_enum, default_value_t = ModelKind::Symbolic)]
-    pub(crate) model: ModelKind,
+    /// Model to run: any model of the catalogue.
+    #[arg(long, value_enum, default_value_t = ModelArg(ModelId::Symbolic))]
+    pub(crate) model: ModelArg,
     /// Vehicle file (TOML).
     #[arg(long, default_value = DEFAULT_VEHICLE)]
     pub(crate) vehicle: PathBuf,
@@ -39,12 +37,12 @@ pub(crate) struct SimulateArgs {
     /// Print the summary as one compact JSON line and show no progress bar.
     #[arg(long)]
     pub(crate) json: bool,
-    /// Multibody only: the equivalence configuration (suspension locked,
-    /// stiff thin tires, no relaxation, the paper's tire law at static loads).
+    /// With `--model multibody`: the equivalence configuration, i.e.
+    /// `--model multibody_equivalent`.
     #[arg(long)]
     pub(crate) equivalent: bool,
-    /// Symbolic only: tire cross-section; overrides the manoeuvre file's
-    /// `tire_shape` (absent from both: thin).
+    /// With `--model symbolic`: tire cross-section, overriding the manoeuvre
+    /// file's `tire_shape` (toroidal: `--model symbolic_toroidal_static`).
     #[arg(long, value_enum)]
     pub(crate) tire_shape: Option<TireShapeArg>,
 }
@@ -52,7 +50,7 @@ pub(crate) struct SimulateArgs {
 /// What `awd simulate` prints and writes to DIR/summary.json.
 #[derive(Debug, Serialize)]
 struct SimulateSummary {
-    /// Model name.
+    /// Catalogue name of the model that ran.
     model: &'static str,
     /// Vehicle file as given.
     vehicle_file: String,
@@ -66,78 +64,53 @@ struct SimulateSummary {
     run: RunSummary,
 }
 
-/// Run a manoeuvre on the symbolic model with a progress bar.
-fn run_symbolic(model: &Model, manoeuvre: &Manoeuvre, hide_progress: bool) -> RunResult {
-    let bar = progress_bar(manoeuvre, hide_progress);
-    let mut plant = symbolic_plant_for(model, manoeuvre, SimConfig::default());
-    let result = run::run_with_progress(
-        &mut plant,
-        manoeuvre,
-        model.vehicle().drive.front_split,
-        |_| bar.inc(1),
-    );
-    bar.finish_and_clear();
-    result
-}
-
-fn run_multibody(
+/// Run `manoeuvre` on catalogue model `id` with a progress bar.
+fn run_with_bar(
+    id: ModelId,
     vehicle: &Vehicle,
     manoeuvre: &Manoeuvre,
-    equivalent: bool,
     hide_progress: bool,
 ) -> Result<RunResult> {
-    let config = if equivalent {
-        multibody::Config::equivalent()
-    } else {
-        multibody::Config::default()
-    };
-    let mut plant = MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)?;
     let bar = progress_bar(manoeuvre, hide_progress);
-    let result = run::run_with_progress(&mut plant, manoeuvre, vehicle.drive.front_split, |_| {
+    let result = catalogue::run(id, vehicle, &Setup::default(), manoeuvre, &mut |_| {
         bar.inc(1)
     });
     bar.finish_and_clear();
-    Ok(result)
+    Ok(result?)
+}
+
+/// The catalogue model the arguments name, and the manoeuvre as it runs on
+/// it: `--tire-shape`, or the file's `tire_shape` on `--model symbolic`,
+/// chooses the symbolic model and is then taken out of the manoeuvre.
+pub(crate) fn resolve_model(
+    a: &SimulateArgs,
+    mut manoeuvre: Manoeuvre,
+) -> Result<(ModelId, Manoeuvre)> {
+    let mut id = multibody_alias(a.model.0, a.equivalent, false)?;
+    let shape = a.tire_shape.map(Into::into);
+    id = tire_shape_alias(id, shape)?;
+    if id == ModelId::Symbolic || shape.is_some() {
+        id = tire_shape_alias(id, manoeuvre.tire_shape.filter(|_| shape.is_none()))?;
+        manoeuvre.tire_shape = None;
+    }
+    Ok((id, manoeuvre))
 }
 
 pub(crate) fn cmd_simulate(a: &SimulateArgs) -> Result<Outcome> {
     let vehicle = load_vehicle(&a.vehicle)?;
-    let manoeuvre = Manoeuvre::from_file(&a.manoeuvre)?;
-    if a.equivalent && a.model != ModelKind::Multibody {
-        bail!("--equivalent applies to --model multibody only");
-    }
-    if a.tire_shape.is_some() && a.model != ModelKind::Symbolic {
-        bail!("--tire-shape applies to --model symbolic only");
-    }
-    if a.model == ModelKind::Symbolic {
+    let (id, manoeuvre) = resolve_model(a, Manoeuvre::from_file(&a.manoeuvre)?)?;
+    if !id.is_multibody() {
         manoeuvre::refuse_for_symbolic(&manoeuvre).map_err(anyhow::Error::msg)?;
     }
-    let multibody_dt =
-        (a.model == ModelKind::Multibody).then_some(multibody::Config::default().dt_s);
-    budget::check(&manoeuvre, multibody_dt)?;
+    budget::check(&manoeuvre, id.multibody_config().map(|c| c.dt_s))?;
     let stage = Staging::begin(&a.out)?;
-    let result = match a.model {
-        ModelKind::Symbolic => run_symbolic(
-            &Model::new(
-                &vehicle,
-                manoeuvre.symbolic_options(symbolic_options(
-                    a.tire_shape
-                        .map(Into::into)
-                        .or(manoeuvre.tire_shape)
-                        .unwrap_or_default(),
-                )),
-            ),
-            &manoeuvre,
-            a.json,
-        ),
-        ModelKind::Multibody => run_multibody(&vehicle, &manoeuvre, a.equivalent, a.json)?,
-    };
+    let result = run_with_bar(id, &vehicle, &manoeuvre, a.json)?;
     for w in &result.warnings {
         eprintln!("warning: {w}");
     }
     output::write_run_timeseries(stage.path(), &result, None)?;
     let summary = SimulateSummary {
-        model: a.model.name(),
+        model: id.name(),
         vehicle_file: a.vehicle.display().to_string(),
         manoeuvre_file: a.manoeuvre.display().to_string(),
         manoeuvre: manoeuvre.name.clone(),

@@ -11,7 +11,6 @@ use compare::analysis::trim_report::TrimReport;
 
 use super::{
     DEFAULT_VEHICLE, Outcome, RunFailedError, TireShapeArg, check_arg, load_vehicle, print_json,
-    symbolic_options,
 };
 
 #[derive(Debug, Args)]
@@ -63,7 +62,12 @@ pub(crate) fn cmd_trim(a: &TrimArgs) -> Result<Outcome> {
         yaw_rate: a.yaw_rate,
         front_split: a.split.unwrap_or(vehicle.drive.front_split),
     };
-    let model = Model::new(&vehicle, symbolic_options(a.tire_shape.into()));
+    let id =
+        super::model_arg::tire_shape_alias(compare::ModelId::Symbolic, Some(a.tire_shape.into()))?;
+    let options = id
+        .symbolic_options(symbolic::Options::default())
+        .ok_or_else(|| anyhow::anyhow!("{id} is not a symbolic model"))?;
+    let model = Model::new(&vehicle, options);
     let t = trim::solve(&model, &target).map_err(|e| {
         let msg = format!("trim at {} m/s, {} rad/s: {e}", a.speed, a.yaw_rate);
         match e {

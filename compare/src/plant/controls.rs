@@ -11,11 +11,7 @@ use crate::scenario::manoeuvre::{Manoeuvre, OpenLoop};
 use crate::scenario::profile::Profile;
 use crate::scenario::rider::Rider;
 
-/// Rear and front shares of a total drive torque `total` [N m] under the
-/// front split `xi` [-]: ((1 − ξ) τ, ξ τ) [N m].
-pub fn split_drive(total: f64, xi: f64) -> (f64, f64) {
-    ((1.0 - xi) * total, xi * total)
-}
+pub use vehicle::split_drive;
 
 /// Turns time and observations into inputs for one manoeuvre.
 #[derive(Debug, Clone, PartialEq)]

@@ -9,6 +9,7 @@ use symbolic::linearize::Mode;
 
 use crate::analysis::multibody_locus::ModelLocus;
 use crate::analysis::steady_family::{FamilyRow, Steady};
+use crate::catalogue::ModelId;
 
 fn deg(x: Option<Steady>) -> String {
     match x {
@@ -68,7 +69,7 @@ pub fn family_markdown(rows: &[FamilyRow], speed_mps: f64, yaw_rate_radps: f64) 
         "\nWhat each step moves (row minus the row it extends):\n"
     );
     for (from, to) in STEPS {
-        let (Some(a), Some(b)) = (find(rows, from), find(rows, to)) else {
+        let (Some(a), Some(b)) = (find(rows, from.name()), find(rows, to.name())) else {
             continue;
         };
         let d = |f: fn(&FamilyRow) -> Option<Steady>| match (f(a), f(b)) {
@@ -88,13 +89,19 @@ pub fn family_markdown(rows: &[FamilyRow], speed_mps: f64, yaw_rate_radps: f64) 
 }
 
 /// The steps of the family: (row, the row that adds one piece of physics to it).
-pub const STEPS: [(&str, &str); 6] = [
-    ("symbolic", "multibody_equivalent"),
-    ("symbolic", "symbolic_toroidal_static"),
-    ("symbolic_toroidal_static", "multibody_torus_equivalent"),
-    ("multibody_equivalent", "multibody_torus_equivalent"),
-    ("symbolic_toroidal_static", "symbolic_toroidal"),
-    ("symbolic_toroidal", "multibody"),
+pub const STEPS: [(ModelId, ModelId); 6] = [
+    (ModelId::Symbolic, ModelId::MultibodyEquivalent),
+    (ModelId::Symbolic, ModelId::SymbolicToroidalStatic),
+    (
+        ModelId::SymbolicToroidalStatic,
+        ModelId::MultibodyTorusEquivalent,
+    ),
+    (
+        ModelId::MultibodyEquivalent,
+        ModelId::MultibodyTorusEquivalent,
+    ),
+    (ModelId::SymbolicToroidalStatic, ModelId::SymbolicToroidal),
+    (ModelId::SymbolicToroidal, ModelId::Multibody),
 ];
 
 fn find<'a>(rows: &'a [FamilyRow], model: &str) -> Option<&'a FamilyRow> {

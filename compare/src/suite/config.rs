@@ -7,12 +7,12 @@ use symbolic::Options;
 use symbolic::sim::SimConfig;
 
 use crate::analysis::multibody_locus::MULTIBODY_LOCUS_SPEEDS_MPS;
-pub use crate::analysis::steady_family::toroidal_options;
+use crate::catalogue::ModelId;
+pub use crate::catalogue::toroidal_options;
 use crate::scenario::manoeuvre::{Manoeuvre, ManoeuvreError};
 use crate::scenario::sweep::{self, SweepManoeuvre};
 use crate::suite::table::{
     DEFAULT_VEHICLE, MANOEUVRE_DIR, MODELS, ROOT_LOCUS_SPEEDS_MPS, SINGLE_CASE, SUITE_FILES,
-    SYMBOLIC, SYMBOLIC_TOROIDAL,
 };
 
 /// A manoeuvre file of the suite: one manoeuvre, or a drive-split sweep.
@@ -64,7 +64,8 @@ pub struct SuiteConfig {
     pub vehicle_file: PathBuf,
     /// The manoeuvre and sweep files, in report order.
     pub manoeuvre_files: Vec<PathBuf>,
-    /// The models to run, names from [`MODELS`].
+    /// The models to run, catalogue names ([`ModelId`]; the paper suite's
+    /// are [`MODELS`]).
     pub models: Vec<String>,
     /// Options of the symbolic model: the paper's model (exact forces,
     /// constant static loads), the physics the multibody's equivalence
@@ -76,6 +77,10 @@ pub struct SuiteConfig {
     pub root_locus_speeds_mps: Vec<f64>,
     /// Speeds of the multibody machines' root locus [m/s]; empty for none.
     pub multibody_root_locus_speeds_mps: Vec<f64>,
+    /// Whether to compute the steady-turn family table and its modes (every
+    /// catalogue model at the operating point of the suite's `steady_turn`
+    /// manoeuvre): a suite-level analysis, asked for explicitly.
+    pub family: bool,
 }
 
 /// The symbolic options of the workbench: the paper's model, constant
@@ -84,13 +89,10 @@ pub fn workbench_symbolic_options() -> Options {
     Options::default()
 }
 
-/// The symbolic options of a symbolic model name; `None` for other models.
+/// The symbolic options of a symbolic model name ([`ModelId::symbolic_options`]);
+/// `None` for other models and unknown names.
 pub fn symbolic_options_of(model: &str, thin: Options) -> Option<Options> {
-    match model {
-        SYMBOLIC => Some(thin),
-        SYMBOLIC_TOROIDAL => Some(toroidal_options(thin)),
-        _ => None,
-    }
+    ModelId::from_name(model).ok()?.symbolic_options(thin)
 }
 
 /// The root-locus speeds of [`ROOT_LOCUS_SPEEDS_MPS`] [m/s].
@@ -115,10 +117,12 @@ impl SuiteConfig {
             sim: SimConfig::default(),
             root_locus_speeds_mps: root_locus_speeds(),
             multibody_root_locus_speeds_mps: MULTIBODY_LOCUS_SPEEDS_MPS.to_vec(),
+            family: true,
         }
     }
 
-    /// One manoeuvre or sweep file on every model, without root locus.
+    /// One manoeuvre or sweep file on every model, without root locus and
+    /// family table.
     pub fn single(vehicle_file: &Path, manoeuvre_file: &Path) -> Self {
         Self {
             vehicle_file: vehicle_file.to_path_buf(),
@@ -128,6 +132,7 @@ impl SuiteConfig {
             sim: SimConfig::default(),
             root_locus_speeds_mps: Vec::new(),
             multibody_root_locus_speeds_mps: Vec::new(),
+            family: false,
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Running the suite: [`run_model`] (one match arm per model) and
+//! Running the suite: [`run_model`] (a catalogue model by name) and
 //! [`Suite::run`], every job on rayon's pool, results in job order, then
 //! the root loci, the family tables and the per-manoeuvre summaries.
 
@@ -13,19 +13,15 @@ use vehicle::Vehicle;
 use crate::analysis::family_modes::family_modes;
 use crate::analysis::multibody_locus::{ModelLocus, multibody_root_locus};
 use crate::analysis::root_locus::root_locus;
-use crate::analysis::steady_family::toroidal_options;
+use crate::catalogue::{self, ModelId, Setup, symbolic_options_for};
 use crate::parallel::parallel_map;
-use crate::plant::multibody_plant::MultibodyPlant;
-use crate::plant::symbolic_plant::symbolic_plant_for;
-use crate::plant::{Plant, RunFailure};
-use crate::run::{self, RunResult};
-use crate::scenario::manoeuvre::{Manoeuvre, refuse_for_symbolic};
-use crate::suite::config::{Entry, Job, SuiteConfig, symbolic_options_of};
+use crate::plant::RunFailure;
+use crate::run::RunResult;
+use crate::scenario::manoeuvre::Manoeuvre;
+use crate::suite::config::{Entry, Job, SuiteConfig};
 use crate::suite::error::SuiteError;
 use crate::suite::summary::{JobRun, RunTiming, SuiteRun, SuiteSummary, Timings, display_path};
-use crate::suite::table::{
-    MODELS, MULTIBODY, MULTIBODY_EQUIVALENT, REFERENCE_MODEL, SYMBOLIC_TOROIDAL,
-};
+use crate::suite::table::REFERENCE_MODEL;
 
 /// A loaded, validated suite, ready to run.
 #[derive(Debug, Clone)]
@@ -38,9 +34,10 @@ pub struct Suite {
     pub entries: Vec<(PathBuf, Entry)>,
 }
 
-/// Run `manoeuvre` on the model named `model` with the drive split of
-/// `vehicle` unless the manoeuvre sets one; `progress` gets the simulated
-/// time [s]. **Add a model here** (and its name to [`MODELS`]).
+/// Run `manoeuvre` on the catalogue model named `model` with the drive
+/// split of `vehicle` unless the manoeuvre sets one; `progress` gets the
+/// simulated time [s]. Models are defined in [`ModelId`], built by
+/// [`catalogue::run`].
 pub fn run_model(
     model: &str,
     vehicle: &Vehicle,
@@ -48,38 +45,12 @@ pub fn run_model(
     manoeuvre: &Manoeuvre,
     progress: &mut dyn FnMut(f64),
 ) -> Result<RunResult, String> {
-    let split = vehicle.drive.front_split;
-    if let Some(options) =
-        symbolic_options_of(model, manoeuvre.symbolic_options(config.symbolic_options))
-    {
-        refuse_for_symbolic(manoeuvre)?;
-        let m = Model::new(vehicle, options);
-        let mut plant = symbolic_plant_for(&m, manoeuvre, config.sim);
-        return Ok(drive(&mut plant, manoeuvre, split, progress));
-    }
-    match model {
-        MULTIBODY | MULTIBODY_EQUIVALENT => {
-            let config = if model == MULTIBODY {
-                multibody::Config::default()
-            } else {
-                multibody::Config::equivalent()
-            };
-            let mut plant = MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)
-                .map_err(|e| e.to_string())?;
-            Ok(drive(&mut plant, manoeuvre, split, progress))
-        }
-        other => Err(format!("unknown model `{other}`")),
-    }
-}
-
-/// [`run::run_with_progress`] on any plant.
-fn drive<P: Plant + ?Sized>(
-    plant: &mut P,
-    m: &Manoeuvre,
-    split: f64,
-    progress: &mut dyn FnMut(f64),
-) -> RunResult {
-    run::run_with_progress(plant, m, split, progress)
+    let id = ModelId::from_name(model).map_err(|e| e.to_string())?;
+    let setup = Setup {
+        thin: config.symbolic_options,
+        sim: config.sim,
+    };
+    catalogue::run(id, vehicle, &setup, manoeuvre, progress).map_err(|e| e.to_string())
 }
 
 /// The result of a run that could not start (e.g. the plant could not be built).
@@ -115,10 +86,10 @@ impl Suite {
             return Err(SuiteError::Empty("model"));
         }
         for m in &config.models {
-            if !MODELS.contains(&m.as_str()) {
+            if ModelId::from_name(m).is_err() {
                 return Err(SuiteError::UnknownModel {
                     name: m.clone(),
-                    known: MODELS.iter().map(|s| s.to_string()).collect(),
+                    known: ModelId::names().iter().map(|s| s.to_string()).collect(),
                 });
             }
         }
@@ -171,17 +142,9 @@ impl Suite {
     pub fn run(&self, progress: &(dyn Fn(usize, f64) + Sync)) -> SuiteRun {
         let jobs = self.jobs();
         let model = self.symbolic_model();
+        let thin = self.config.symbolic_options;
         let started = Instant::now();
-        let toroidal = Model::new(
-            &self.vehicle,
-            toroidal_options(self.config.symbolic_options),
-        );
         let runs: Vec<JobRun> = parallel_map(&jobs, |i, job| {
-            let model = if job.model == SYMBOLIC_TOROIDAL {
-                &toroidal
-            } else {
-                &model
-            };
             let mut tick = |t: f64| progress(i, t);
             let result = run_model(
                 &job.model,
@@ -191,18 +154,22 @@ impl Suite {
                 &mut tick,
             )
             .unwrap_or_else(|msg| not_started(&job.manoeuvre, self.vehicle.drive.front_split, msg));
-            // The balances under the loads and the road friction this job's
-            // symbolic run used.
-            let job_model = model.with_options(job.manoeuvre.symbolic_options(*model.options()));
+            // The balances of a symbolic run, under the options and the road
+            // friction the run used.
+            let job_model = ModelId::from_name(&job.model)
+                .ok()
+                .and_then(|id| symbolic_options_for(id, thin, &job.manoeuvre))
+                .map(|o| model.with_options(o));
             let mut on_road = FrictionModels::default();
             let balances = result
                 .samples
                 .iter()
                 .map(|s| {
+                    let jm = job_model.as_ref()?;
                     s.state.map(|st| {
                         let o = &s.observation;
-                        let scaled = on_road.get(&job_model, [o.rear.mu, o.front.mu]);
-                        let m = scaled.as_deref().unwrap_or(&job_model);
+                        let scaled = on_road.get(jm, [o.rear.mu, o.front.mu]);
+                        let m = scaled.as_deref().unwrap_or(jm);
                         balance::detail(m, &st, &s.inputs.into())
                     })
                 })
@@ -219,25 +186,32 @@ impl Suite {
             root_locus(&model, &self.config.root_locus_speeds_mps);
         let multibody_root_locus =
             multibody_root_locus(&self.vehicle, &self.config.multibody_root_locus_speeds_mps);
-        // The toroidal symbolic model's locus, beside the thin one's in the figure.
-        let toroidal_root_locus = if self.config.models.iter().any(|m| m == SYMBOLIC_TOROIDAL)
-            && !self.config.root_locus_speeds_mps.is_empty()
-        {
-            let (points, failures) = crate::analysis::root_locus::root_locus(
-                &toroidal,
-                &self.config.root_locus_speeds_mps,
-            );
-            vec![ModelLocus {
-                model: SYMBOLIC_TOROIDAL.to_string(),
-                points,
-                failures,
-            }]
-        } else {
+        // The other symbolic models' loci, beside the paper model's in the figure.
+        let toroidal_root_locus = if self.config.root_locus_speeds_mps.is_empty() {
             Vec::new()
+        } else {
+            self.config
+                .models
+                .iter()
+                .filter_map(|m| ModelId::from_name(m).ok())
+                .filter(|&id| id != ModelId::Symbolic)
+                .filter_map(|id| Some((id, id.symbolic_options(thin)?)))
+                .map(|(id, options)| {
+                    let (points, failures) = crate::analysis::root_locus::root_locus(
+                        &model.with_options(options),
+                        &self.config.root_locus_speeds_mps,
+                    );
+                    ModelLocus {
+                        model: id.name().to_string(),
+                        points,
+                        failures,
+                    }
+                })
+                .collect()
         };
         let root_locus_wall_s = started.elapsed().as_secs_f64();
-        let steady_family = self.steady_family();
-        let thin = self.config.symbolic_options;
+        // Asked for by the configuration, never by a manoeuvre's name alone.
+        let steady_family = self.config.family.then(|| self.steady_family()).flatten();
         let family_modes = steady_family
             .as_ref()
             .map_or_else(Vec::new, |f| family_modes(&self.vehicle, thin, f.speed_mps));

@@ -1,24 +1,35 @@
-//! The suite as data: the models, which pairs are compared, the manoeuvre
-//! files of the paper suite in report order, and the names the report looks
-//! for. To add a model: its name here and its arm in [`super::run_model`];
-//! to add a manoeuvre: its file in [`SUITE_FILES`]. Uses nothing.
+//! The suite as data: which catalogue models it runs, which pairs are
+//! compared, the manoeuvre files of the paper suite in report order, and the
+//! names the report looks for. Models are defined in
+//! [`crate::catalogue::ModelId`]; to add a manoeuvre: its file in
+//! [`SUITE_FILES`]. Uses only the catalogue.
 
+use crate::catalogue::ModelId;
+
+/// The models the suite runs, in report order.
+pub const SUITE_MODELS: [ModelId; 4] = [
+    ModelId::Symbolic,
+    ModelId::SymbolicToroidal,
+    ModelId::MultibodyEquivalent,
+    ModelId::Multibody,
+];
 /// Name of the paper's symbolic model.
-pub const SYMBOLIC: &str = "symbolic";
-/// Name of the multibody model (rapier3d-f64, full configuration: suspensions,
-/// toroidal tires, PAC-MC combined slip with relaxation).
-pub const MULTIBODY: &str = "multibody";
-/// Name of the multibody model in its equivalence configuration (suspension
-/// locked, stiff thin tires, no relaxation, the paper's law at static loads):
-/// the same physics as the symbolic model, by an independent engine.
-pub const MULTIBODY_EQUIVALENT: &str = "multibody_equivalent";
-/// The models [`run_model`] can run, in report order.
-pub const MODELS: &[&str] = &[SYMBOLIC, SYMBOLIC_TOROIDAL, MULTIBODY_EQUIVALENT, MULTIBODY];
+pub const SYMBOLIC: &str = ModelId::Symbolic.name();
+/// Name of the multibody model (rapier3d-f64, full configuration).
+pub const MULTIBODY: &str = ModelId::Multibody.name();
+/// Name of the multibody model in its equivalence configuration: the same
+/// physics as the symbolic model, by an independent engine.
+pub const MULTIBODY_EQUIVALENT: &str = ModelId::MultibodyEquivalent.name();
 /// Name of the Lagrangian model with toroidal tires, the exact front contact
-/// and the quasi-static load transfer ([`toroidal_options`]): the simple
-/// model with the richer machine's tire width, the one compared with the
-/// full machine.
-pub const SYMBOLIC_TOROIDAL: &str = "symbolic_toroidal";
+/// and the quasi-static load transfer: the one compared with the full machine.
+pub const SYMBOLIC_TOROIDAL: &str = ModelId::SymbolicToroidal.name();
+/// The names of [`SUITE_MODELS`], in report order.
+pub const MODELS: &[&str] = &[
+    SUITE_MODELS[0].name(),
+    SUITE_MODELS[1].name(),
+    SUITE_MODELS[2].name(),
+    SUITE_MODELS[3].name(),
+];
 /// The model the others are compared against.
 pub const REFERENCE_MODEL: &str = MULTIBODY;
 /// The (candidate, reference) pairs of the model-against-model errors:

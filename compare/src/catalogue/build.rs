@@ -1,0 +1,95 @@
+//! The one way to build and run a catalogue model on a manoeuvre: the suite,
+//! `awd simulate`, single runs and Python all come through here.
+
+use symbolic::sim::SimConfig;
+use symbolic::{Model, Options, TireShape};
+use vehicle::Vehicle;
+
+use crate::catalogue::model_id::{Engine, ModelId, toroidal_static_options};
+use crate::plant::Plant;
+use crate::plant::multibody_plant::{MultibodyPlant, MultibodyPlantError};
+use crate::plant::symbolic_plant::symbolic_plant_for;
+use crate::run::{self, RunResult};
+use crate::scenario::manoeuvre::{Manoeuvre, refuse_for_symbolic};
+
+/// What a model is built with besides the vehicle and the manoeuvre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Setup {
+    /// Options of the paper's model, from which every symbolic model's
+    /// options derive ([`ModelId::engine`]).
+    pub thin: Options,
+    /// Integrator and capsize limit of the symbolic models.
+    pub sim: SimConfig,
+}
+
+impl Default for Setup {
+    /// The paper's model (constant static loads) and the default integrator.
+    fn default() -> Self {
+        Self {
+            thin: Options::default(),
+            sim: SimConfig::default(),
+        }
+    }
+}
+
+/// Why a model could not be built for a manoeuvre.
+#[derive(Debug, thiserror::Error)]
+pub enum PlantBuildError {
+    /// The manoeuvre asks for what the model does not have (e.g. a road
+    /// height field on a symbolic model).
+    #[error("{0}")]
+    Refused(String),
+    /// The multibody machine could not be built.
+    #[error(transparent)]
+    Multibody(#[from] MultibodyPlantError),
+}
+
+/// The options symbolic model `id` runs `manoeuvre` with: `thin` with the
+/// manoeuvre's `tire_shape` (toroidal: [`toroidal_static_options`]) and
+/// `load_model`, then the model's own derivation; `None` for a multibody model.
+pub fn symbolic_options_for(id: ModelId, thin: Options, manoeuvre: &Manoeuvre) -> Option<Options> {
+    let base = match manoeuvre.tire_shape {
+        Some(TireShape::Toroidal) => toroidal_static_options(thin),
+        _ => thin,
+    };
+    id.symbolic_options(manoeuvre.symbolic_options(base))
+}
+
+/// Build model `id` of `vehicle` at `manoeuvre`'s start (on its road) and
+/// hand the plant to `f`.
+pub fn with_plant<R>(
+    id: ModelId,
+    vehicle: &Vehicle,
+    setup: &Setup,
+    manoeuvre: &Manoeuvre,
+    f: impl FnOnce(&mut dyn Plant) -> R,
+) -> Result<R, PlantBuildError> {
+    match id.engine(setup.thin) {
+        Engine::Symbolic(_) => {
+            refuse_for_symbolic(manoeuvre).map_err(PlantBuildError::Refused)?;
+            let options = symbolic_options_for(id, setup.thin, manoeuvre).unwrap_or(setup.thin);
+            let model = Model::new(vehicle, options);
+            let mut plant = symbolic_plant_for(&model, manoeuvre, setup.sim);
+            Ok(f(&mut plant))
+        }
+        Engine::Multibody(config) => {
+            let mut plant = MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)?;
+            Ok(f(&mut plant))
+        }
+    }
+}
+
+/// Run `manoeuvre` on model `id` with the drive split of `vehicle` unless the
+/// manoeuvre sets one; `progress` gets the simulated time [s].
+pub fn run(
+    id: ModelId,
+    vehicle: &Vehicle,
+    setup: &Setup,
+    manoeuvre: &Manoeuvre,
+    progress: &mut dyn FnMut(f64),
+) -> Result<RunResult, PlantBuildError> {
+    let split = vehicle.drive.front_split;
+    with_plant(id, vehicle, setup, manoeuvre, |plant| {
+        run::run_with_progress(plant, manoeuvre, split, progress)
+    })
+}
