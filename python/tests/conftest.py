@@ -28,7 +28,7 @@ def awd_binary() -> Path:
     for c in candidates:
         if c.is_file():
             return c
-    pytest.skip("no awd binary: build it with `cargo build --release -p compare` or set AWD_BIN")
+    pytest.skip("no awd binary: build it with `cargo build --release -p awd-cli` or set AWD_BIN")
 
 
 def run_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:

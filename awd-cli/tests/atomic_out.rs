@@ -2,6 +2,7 @@
 //! `--out`, a manifest written last, a lock against a second run, cleanup
 //! after SIGINT and after SIGKILL, no stale file surviving a new run.
 
+#[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
 use std::fs;

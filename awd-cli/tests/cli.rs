@@ -1,6 +1,7 @@
 //! The `awd` binary: bad input is refused with the file named and nothing
 //! written; the model-backed subcommands keep their JSON contract.
 
+#[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
 use std::path::Path;

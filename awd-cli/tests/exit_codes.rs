@@ -1,6 +1,7 @@
 //! The `awd` exit codes (0 ok, 1 bad input, 2 usage, 3 a run failed) and
 //! negative numbers as option values (issue 9, item 5).
 
+#[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
 use std::path::Path;

@@ -2,7 +2,7 @@
 //! the report and the Sec. VII verification, as the release binary runs it
 //! from the workspace root into a scratch directory.
 //!
-//! `cargo bench -p compare --bench reproduce`. One sample is one whole
+//! `cargo bench -p awd-cli --bench reproduce`. One sample is one whole
 //! reproduce (≈ 70 s of CPU on this 2-core machine, spread over rayon's
 //! pool), so the group takes the smallest sample criterion allows and its
 //! run takes several minutes; report `uptime` with the figure.

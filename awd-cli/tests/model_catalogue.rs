@@ -2,6 +2,7 @@
 //! its name, the summary names the model that ran, and the older flags are
 //! the catalogue models they stand for, to the byte.
 
+#[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
 use std::path::{Path, PathBuf};
