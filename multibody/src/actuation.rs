@@ -50,3 +50,15 @@ pub fn drag(density: f64, area: f64, velocity: Vector) -> Vector {
     let v = Vector::new(velocity.x, velocity.y, 0.0);
     -v * (0.5 * density * area * v.length())
 }
+
+impl Inputs {
+    /// The drive torque `total` [N m] split by the front share `front_split`
+    /// ξ [-]: ((1 − ξ) τ, ξ τ) on the rear and front wheels, no steering torque.
+    pub fn drive(total: f64, front_split: f64) -> Self {
+        Self {
+            tau_rear: (1.0 - front_split) * total,
+            tau_front: front_split * total,
+            tau_steer: 0.0,
+        }
+    }
+}

@@ -148,20 +148,30 @@ pub struct Sets {
     pub soft_bodies: SoftBodySet,
 }
 
-/// A rapier world with the crate's integration settings.
+/// A rapier world with the crate's integration settings: the sets that
+/// evolve and the stepper that advances them.
 pub struct Engine {
     /// The world's state.
     pub sets: Sets,
+    /// The pipeline, its settings and gravity.
+    pub(crate) stepper: Stepper,
+}
+
+/// What advances a world and does not belong to its state: rapier's
+/// pipeline (scratch buffers), the integration settings and gravity. The
+/// machine keeps it beside its state ([`crate::machine::State`]), so that
+/// cloning the state (a snapshot) copies the sets and nothing else.
+pub(crate) struct Stepper {
     pipeline: PhysicsPipeline,
     params: IntegrationParameters,
     /// Gravity, engine axes [m/s²].
-    pub gravity: Vector,
+    pub(crate) gravity: Vector,
 }
 
-impl Engine {
-    /// An empty world with gravity `gravity` (engine axes) [m/s²] and
+impl Stepper {
+    /// A fresh pipeline with gravity `gravity` (engine axes) [m/s²] and
     /// `substeps` solver substeps per step.
-    pub fn new(gravity: Vector, substeps: usize) -> Self {
+    pub(crate) fn new(gravity: Vector, substeps: usize) -> Self {
         let params = IntegrationParameters {
             num_solver_iterations: substeps.max(1),
             // No CCD: nothing collides.
@@ -169,11 +179,46 @@ impl Engine {
             ..IntegrationParameters::default()
         };
         Self {
-            sets: Sets::default(),
             pipeline: PhysicsPipeline::new(),
             params,
             gravity,
         }
+    }
+
+    /// Advance `s` by `dt` [s] with the forces currently set on its bodies.
+    pub(crate) fn step(&mut self, s: &mut Sets, dt: f64) {
+        self.params.dt = dt;
+        self.pipeline.step(
+            self.gravity,
+            &self.params,
+            &mut s.islands,
+            &mut s.broad_phase,
+            &mut s.narrow_phase,
+            &mut s.bodies,
+            &mut s.colliders,
+            &mut s.impulse_joints,
+            &mut s.multibody_joints,
+            &mut s.soft_bodies,
+            &mut s.ccd,
+            &(),
+            &(),
+        );
+    }
+}
+
+impl Engine {
+    /// An empty world with gravity `gravity` (engine axes) [m/s²] and
+    /// `substeps` solver substeps per step.
+    pub fn new(gravity: Vector, substeps: usize) -> Self {
+        Self {
+            sets: Sets::default(),
+            stepper: Stepper::new(gravity, substeps),
+        }
+    }
+
+    /// Gravity, engine axes [m/s²].
+    pub fn gravity(&self) -> Vector {
+        self.stepper.gravity
     }
 
     /// Add a free rigid body with mass `mass` [kg] and inertia `inertia`
@@ -232,22 +277,6 @@ impl Engine {
 
     /// Advance the world by `dt` [s] with the forces currently set on the bodies.
     pub fn step(&mut self, dt: f64) {
-        self.params.dt = dt;
-        let s = &mut self.sets;
-        self.pipeline.step(
-            self.gravity,
-            &self.params,
-            &mut s.islands,
-            &mut s.broad_phase,
-            &mut s.narrow_phase,
-            &mut s.bodies,
-            &mut s.colliders,
-            &mut s.impulse_joints,
-            &mut s.multibody_joints,
-            &mut s.soft_bodies,
-            &mut s.ccd,
-            &(),
-            &(),
-        );
+        self.stepper.step(&mut self.sets, dt);
     }
 }

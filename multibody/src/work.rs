@@ -1,6 +1,7 @@
 //! The run's work budget (issue 24, item 1). Tires too stiff for the step,
 //! or wheels too light, make the steady-slip damper c = K/|V| need steps far
-//! below `dt_s` (`Machine::stiffness_substeps`): a start that already needs
+//! below `dt_s` (`Machine::stiffness_substeps`, the budget's checks in
+//! `machine/budget.rs`): a start that already needs
 //! more than `Config::max_substeps_per_step` (default
 //! [`crate::config::DEFAULT_MAX_SUBSTEPS_PER_STEP`]) per step is refused by name with the bound it
 //! implies, and a run whose engine steps pass that many times its nominal
@@ -9,10 +10,7 @@
 
 use vehicle::WheelId;
 
-use crate::chatter::{Component, slip_stiffness, stable_step};
-use crate::error::{BuildError, Failure};
-use crate::machine::{Machine, Work};
-use crate::slip::MIN_SLIP_SPEED_MPS;
+use crate::chatter::Component;
 
 /// The smallest stable step of the tires now, and which tire and force set it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,151 +28,4 @@ pub struct StiffnessDemand {
     /// The mass the slip velocity acts on: I/R² longitudinally, the wheel's
     /// mass laterally [kg].
     pub mass: f64,
-}
-
-impl Machine {
-    /// Where the tires need the smallest step now, if a loaded tire needs any.
-    pub fn stiffness_demand(&self) -> Option<StiffnessDemand> {
-        let c = &self.config;
-        let mut worst: Option<StiffnessDemand> = None;
-        for w in WheelId::BOTH {
-            let e = self.wheel(w);
-            if e.load <= 0.0 {
-                continue;
-            }
-            let ts = &self.tires[w as usize];
-            let part = self.wheel_part(w);
-            let (kx, ky) = slip_stiffness(c.tire_law, ts, &e);
-            let speed = e.kinematics.vx.abs().max(MIN_SLIP_SPEED_MPS);
-            // Slip velocity R θ̇ on the spin inertia: mass I/R²; laterally
-            // the wheel's own mass bounds the effective mass from below.
-            let spin_mass = part.inertia[1][1] / (ts.radius * ts.radius);
-            for (component, stiffness, mass) in [
-                (Component::Longitudinal, kx, spin_mass),
-                (Component::Lateral, ky, part.mass),
-            ] {
-                let step_s = stable_step(stiffness, speed, mass);
-                if worst.is_none_or(|d| step_s < d.step_s) {
-                    worst = Some(StiffnessDemand {
-                        step_s,
-                        wheel: w,
-                        component,
-                        stiffness,
-                        speed,
-                        mass,
-                    });
-                }
-            }
-        }
-        worst
-    }
-
-    /// Refuse a machine whose present state (the running start) already
-    /// needs more than the budget's substeps per step, naming the
-    /// field with the bound it implies at this speed and step. Only where
-    /// the steady slips are stepped (relaxation off, as in the equivalence
-    /// configuration); relaxed slips are integrated exactly.
-    pub fn check_step_cost(&self) -> Result<(), BuildError> {
-        let c = &self.config;
-        if !c.stiffness_substeps || !c.tires_enabled || c.relaxation {
-            return Ok(());
-        }
-        let Some(d) = self.stiffness_demand() else {
-            return Ok(());
-        };
-        let need = c.dt_s / d.step_s;
-        let budget = c.max_substeps_per_step;
-        if need.is_nan() || need <= budget {
-            return Ok(());
-        }
-        let w = if d.wheel == WheelId::Rear {
-            "rear"
-        } else {
-            "front"
-        };
-        let fmt = vehicle::fmt_value;
-        // The bound on the mass that would bring the demand to the budget.
-        let min_mass = d.mass * need / budget;
-        let (field, value, bound, coefficients) = match d.component {
-            Component::Longitudinal => {
-                let r = self.tires[d.wheel as usize].radius;
-                (
-                    format!("wheels.{w}.spin_inertia"),
-                    self.wheel_part(d.wheel).inertia[1][1],
-                    format!("spin_inertia ≥ {} kg m²", fmt(min_mass * r * r)),
-                    "bx, cx, dx",
-                )
-            }
-            Component::Lateral => (
-                format!("wheels.{w}.mass"),
-                d.mass,
-                format!("mass ≥ {} kg", fmt(min_mass)),
-                "by, cy, dy",
-            ),
-        };
-        Err(BuildError::Config {
-            field,
-            value: vehicle::fmt_exact(value),
-            rule: format!(
-                "with the {w} tire's {} slip stiffness {} N (tires.{w}.{{{coefficients}}}) at {} m/s the slip mode needs steps of {} s, {} substeps of the {} s step, more than the {} a multibody step may take: needs {bound} at this speed and step, or a softer tire",
-                if d.component == Component::Longitudinal {
-                    "longitudinal"
-                } else {
-                    "lateral"
-                },
-                fmt(d.stiffness),
-                fmt(d.speed),
-                fmt(d.step_s),
-                fmt(need.ceil()),
-                fmt(c.dt_s),
-                fmt(budget),
-            ),
-        })
-    }
-
-    /// Count an interval of `substeps` engine steps that unsplit would be
-    /// `steps`; past the budget, the `over_budget` failure at `t_s` [s] and
-    /// nothing counted (the interval is not taken).
-    pub(crate) fn spend(&mut self, substeps: usize, steps: usize, t_s: f64) -> Result<(), Failure> {
-        let next = Work {
-            substeps: self.work.substeps + substeps as u64,
-            steps: self.work.steps + steps as u64,
-        };
-        let budget = (self.config.max_substeps_per_step * next.steps as f64) as u64;
-        if next.substeps > budget {
-            let what = self.stiffness_demand().map_or_else(String::new, |d| {
-                format!(
-                    ": the {} tire's {} needed steps of {} s",
-                    if d.wheel == WheelId::Rear {
-                        "rear"
-                    } else {
-                        "front"
-                    },
-                    d.component.name(),
-                    vehicle::fmt_value(d.step_s)
-                )
-            });
-            return Err(Failure::OverBudget {
-                t_s,
-                substeps: next.substeps,
-                budget,
-                what,
-            });
-        }
-        self.work = next;
-        Ok(())
-    }
-
-    /// The split's body of wheel `w`.
-    fn wheel_part(&self, w: WheelId) -> &crate::bodies::Part {
-        match w {
-            WheelId::Rear => &self.split.rear_wheel,
-            WheelId::Front => &self.split.front_wheel,
-        }
-    }
-
-    /// The work of the run so far.
-    pub fn work(&self) -> Work {
-        self.work
-    }
 }

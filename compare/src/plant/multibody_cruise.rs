@@ -1,9 +1,11 @@
 //! The multibody machine's own straight-running drive torque, found on the
 //! machine itself: a fresh machine of the same vehicle and configuration,
-//! upright and straight at the speed on a flat road, is held at the speed
-//! by a PI loop on the total drive torque (split as the run splits it) until
-//! the torque stops moving. Uses only `multibody` and `vehicle`: the
-//! reference machine owes nothing to the model it checks.
+//! upright and straight at the speed on a flat road (a fresh state of the
+//! run's own machine description), is held at the speed by the machine's
+//! settling loop (`multibody::settle`, its cruise gains: a PI loop on the
+//! total drive torque, split as the run splits it) until the torque stops
+//! moving. Uses only `multibody` and `vehicle`: the reference machine owes
+//! nothing to the model it checks.
 //!
 //! In steady straight running every tire force acts at its undeformed
 //! lowest point, R below the axle, and nothing else resists the motion but
@@ -11,32 +13,17 @@
 //! (`compare/tests/multibody_cruise.rs` checks it against that, and against
 //! the 7-DOF model's straight-running trim).
 
-use multibody::{Config, Inputs, Machine, Road};
-use vehicle::{Vehicle, WheelId};
+use std::sync::Arc;
 
-use crate::plant::controls::split_drive;
+use multibody::settle::SpeedLoop;
+use multibody::{Config, Description, Machine, Road};
+use vehicle::Vehicle;
 
-/// Time constant τ of the settling loop's proportional action [s]: the
-/// proportional gain is kp = m Reff / τ [N m per m/s].
-pub const CRUISE_SPEED_TIME_CONSTANT_S: f64 = 0.1;
-/// Integral time Ti of the settling loop [s]: ki = kp / Ti. With τ the
-/// closed loop is s² + s/τ + 1/(τ Ti) = 0, ωn ≈ 7 rad/s and ζ ≈ 0.71,
-/// well below the pitch and heave of the suspension and the wheel slip.
-pub const CRUISE_INTEGRAL_TIME_S: f64 = 0.2;
-/// Control period of the settling loop, inputs held between ticks [s].
-pub const CRUISE_CONTROL_PERIOD_S: f64 = 0.01;
-/// Budget: the longest settling run before giving up [s].
-pub const CRUISE_BUDGET_S: f64 = 6.0;
-/// Window over which the torque must hold still to count as settled [s].
-pub const CRUISE_WINDOW_S: f64 = 0.5;
-/// Largest spread (max − min) of the torque over [`CRUISE_WINDOW_S`] when
-/// settled, as a fraction of the torque [-]. A spread, not an end-to-end
-/// change: the latter also vanishes across the extremum of an overshoot.
-pub const CRUISE_TORQUE_TOLERANCE: f64 = 1e-6;
-/// Floor of the spread tolerance, for a torque near zero (no drag) [N m].
-pub const CRUISE_TORQUE_FLOOR_NM: f64 = 1e-6;
-/// Largest speed error at the end of the window when settled [m/s].
-pub const CRUISE_SPEED_TOLERANCE_MPS: f64 = 1e-5;
+/// The settling loop's gains and tolerances, named once in `multibody`.
+pub use multibody::settle::{
+    CRUISE_BUDGET_S, CRUISE_CONTROL_PERIOD_S, CRUISE_INTEGRAL_TIME_S, CRUISE_SPEED_TIME_CONSTANT_S,
+    CRUISE_SPEED_TOLERANCE_MPS, CRUISE_TORQUE_FLOOR_NM, CRUISE_TORQUE_TOLERANCE, CRUISE_WINDOW_S,
+};
 
 /// Why the machine's straight-running drive torque could not be found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -106,66 +93,44 @@ pub fn cruise_torque_within(
     front_split: f64,
     budget_s: f64,
 ) -> Result<Cruise, CruiseError> {
-    let config = Config {
-        road: Road::default(),
-        ..config.clone()
-    };
-    let mut m = Machine::new(vehicle, &config)?;
-    m.set_straight_running(speed_mps);
-    // Wheel forces per unit of total torque: (1 − ξ)/Rr + ξ/Rf [1/m].
-    let per_nm = (1.0 - front_split) / vehicle.radius(WheelId::Rear)
-        + front_split / vehicle.radius(WheelId::Front);
-    let kp = vehicle.total_mass() / per_nm / CRUISE_SPEED_TIME_CONSTANT_S;
-    let ki = kp / CRUISE_INTEGRAL_TIME_S;
-    let dt = CRUISE_CONTROL_PERIOD_S;
-    let ticks = |s: f64| (s / dt).round() as usize;
-    let (budget, window) = (ticks(budget_s), ticks(CRUISE_WINDOW_S).max(1));
-    let mut integral = 0.0;
-    let mut history = Vec::with_capacity(budget + 1);
-    let mut error = speed_mps - m.observe().speed;
-    for k in 0..budget {
-        integral += error * dt;
-        let torque = kp * error + ki * integral;
-        history.push(ki * integral);
-        let (tau_rear, tau_front) = split_drive(torque, front_split);
-        let inputs = Inputs {
-            tau_rear,
-            tau_front,
-            tau_steer: 0.0,
-        };
-        m.advance(&inputs, dt)
-            .map_err(|failure| CruiseError::Failed { speed_mps, failure })?;
-        error = speed_mps - m.observe().speed;
-        if k >= window {
-            let change = spread(&history[k - window..]);
-            let tolerance =
-                (CRUISE_TORQUE_TOLERANCE * history[k].abs()).max(CRUISE_TORQUE_FLOOR_NM);
-            if change < tolerance && error.abs() < CRUISE_SPEED_TOLERANCE_MPS {
-                return Ok(Cruise {
-                    torque_nm: history[k],
-                    settled_after_s: (k + 1) as f64 * dt,
-                    torque_change_nm: change,
-                    speed_error_mps: error.abs(),
-                });
-            }
-        }
-    }
-    let n = history.len();
-    Err(CruiseError::NotSettled {
-        speed_mps,
-        budget_s,
-        window_s: CRUISE_WINDOW_S,
-        torque_change_nm: spread(&history[n.saturating_sub(window + 1)..]),
-        speed_error_mps: error.abs(),
-    })
+    let desc = Arc::new(Description::new(vehicle, config)?);
+    cruise_torque_of(&desc, speed_mps, front_split, budget_s)
 }
 
-/// max − min of `xs` (0 for none) [their unit].
-fn spread(xs: &[f64]) -> f64 {
-    let (lo, hi) = xs
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
-            (lo.min(x), hi.max(x))
-        });
-    (hi - lo).max(0.0)
+/// [`cruise_torque_within`] on a fresh state of the machine described by
+/// `desc` (shared when its road is already flat, else a copy on a flat road).
+pub fn cruise_torque_of(
+    desc: &Arc<Description>,
+    speed_mps: f64,
+    front_split: f64,
+    budget_s: f64,
+) -> Result<Cruise, CruiseError> {
+    let flat = Road::default();
+    let desc = if desc.config().road == flat {
+        Arc::clone(desc)
+    } else {
+        Arc::new(desc.on_road(&flat)?)
+    };
+    let mut m = Machine::from_description(desc);
+    m.set_straight_running(speed_mps);
+    let speed_loop = SpeedLoop::cruise(&m, front_split);
+    let run = speed_loop
+        .run(&mut m, speed_mps, SpeedLoop::cruise_until(budget_s))
+        .map_err(|failure| CruiseError::Failed { speed_mps, failure })?;
+    if run.settled {
+        Ok(Cruise {
+            torque_nm: run.integral_nm,
+            settled_after_s: run.elapsed_s,
+            torque_change_nm: run.torque_spread_nm,
+            speed_error_mps: run.speed_error_mps,
+        })
+    } else {
+        Err(CruiseError::NotSettled {
+            speed_mps,
+            budget_s,
+            window_s: CRUISE_WINDOW_S,
+            torque_change_nm: run.torque_spread_nm,
+            speed_error_mps: run.speed_error_mps,
+        })
+    }
 }

@@ -4,7 +4,7 @@
 use crate::observation::{Observation, WheelSignals};
 use vehicle::Vehicle;
 
-use crate::plant::multibody_cruise::cruise_torque;
+use crate::plant::multibody_cruise::{CRUISE_BUDGET_S, cruise_torque_of};
 use crate::plant::{Inputs, Plant, RunFailure};
 use crate::scenario::distribution::Calibration;
 use crate::scenario::manoeuvre::{Initial, Manoeuvre, road_of};
@@ -52,12 +52,11 @@ pub enum MultibodyPlantError {
 }
 
 /// A multibody machine driven by a run; it finds the drive torque a
-/// cruising rider holds at the start on a machine of its own
-/// ([`cruise_torque`]).
+/// cruising rider holds at the start on a fresh state of its own
+/// machine's description ([`cruise_torque_of`]).
 pub struct MultibodyPlant {
     machine: multibody::Machine,
     vehicle: Vehicle,
-    config: multibody::Config,
     /// Why the cruising torque could not be found, if it could not.
     cruise_warning: Option<String>,
 }
@@ -66,7 +65,7 @@ impl MultibodyPlant {
     /// Build the machine for `vehicle` under `config` at the manoeuvre's
     /// running start. The cruising torque is the machine's own: its
     /// straight-running equilibrium at the initial speed
-    /// ([`cruise_torque`]), found when a run asks for it.
+    /// ([`cruise_torque_of`]), found when a run asks for it.
     pub fn new(
         vehicle: &Vehicle,
         config: &multibody::Config,
@@ -87,7 +86,6 @@ impl MultibodyPlant {
         Ok(Self {
             machine,
             vehicle: vehicle.clone(),
-            config: config.clone(),
             cruise_warning: None,
         })
     }
@@ -207,7 +205,12 @@ impl Plant for MultibodyPlant {
     }
 
     fn cruise_drive_torque(&mut self, speed_mps: f64, front_split: f64) -> Option<f64> {
-        match cruise_torque(&self.vehicle, &self.config, speed_mps, front_split) {
+        match cruise_torque_of(
+            self.machine.description(),
+            speed_mps,
+            front_split,
+            CRUISE_BUDGET_S,
+        ) {
             Ok(c) => Some(c.torque_nm),
             Err(e) => {
                 self.cruise_warning =

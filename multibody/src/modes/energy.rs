@@ -190,14 +190,14 @@ impl ModalEnergy {
     ) -> DMatrix<f64> {
         let n = rates.len();
         // `Machine::masses` lists the bodies in the order of `inertias`.
-        let handles: Vec<RigidBodyHandle> = m.inertias.iter().map(|&(h, _, _)| h).collect();
+        let handles: Vec<RigidBodyHandle> = m.desc.inertias.iter().map(|&(h, _, _)| h).collect();
         let row_of = |h: RigidBodyHandle| {
             handles
                 .iter()
                 .position(|&k| k == h)
                 .expect("a body of the machine")
         };
-        let r = &m.rig;
+        let r = &m.desc.rig;
         let sprung: Vec<usize> = [
             Some(r.main_frame),
             r.rider,
@@ -208,11 +208,11 @@ impl ModalEnergy {
         .flatten()
         .map(row_of)
         .collect();
-        let sprung_mass: f64 = sprung.iter().map(|&b| m.inertias[b].1).sum();
+        let sprung_mass: f64 = sprung.iter().map(|&b| m.desc.inertias[b].1).sum();
         let centre = |axis: usize| {
             let mut row = DMatrix::zeros(1, n);
             for &b in &sprung {
-                row += jac.rows(BODY_ROWS * b + axis, 1) * (m.inertias[b].1 / sprung_mass);
+                row += jac.rows(BODY_ROWS * b + axis, 1) * (m.desc.inertias[b].1 / sprung_mass);
             }
             row
         };
@@ -239,7 +239,7 @@ impl ModalEnergy {
     fn treads(m: &Machine, layout: &state::StateLayout) -> Vec<(usize, Group, f64)> {
         use Component::*;
         let wheels = m.wheels();
-        let law = m.config.tire_law;
+        let law = m.desc.config.tire_law;
         layout
             .components
             .iter()
@@ -252,7 +252,7 @@ impl ModalEnergy {
                     FrontTanAlpha => (1, true),
                     _ => return None,
                 };
-                let ts = &m.tires[w];
+                let ts = &m.desc.tires[w];
                 let (kx, ky) = crate::chatter::slip_stiffness(law, ts, &wheels[w]);
                 let (sx, sy) = ts.relaxation;
                 Some(if lateral {

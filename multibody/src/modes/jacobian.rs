@@ -8,11 +8,9 @@ use crate::engine::Sets;
 use crate::machine::Machine;
 use crate::modes::ModesError;
 use crate::modes::state::{self, Component, StateLayout};
+use crate::settle::{SpeedLoop, Until};
 
-/// Settling speed loop: time constant of the speed error [s].
-pub const SETTLE_SPEED_TIME_CONSTANT_S: f64 = 0.25;
-/// Settling speed loop: integral time [s].
-pub const SETTLE_INTEGRAL_TIME_S: f64 = 0.5;
+pub use crate::settle::{SETTLE_INTEGRAL_TIME_S, SETTLE_SPEED_TIME_CONSTANT_S};
 
 /// Characteristic size of each component, the unit of its perturbation.
 fn scale(c: Component) -> f64 {
@@ -56,42 +54,23 @@ pub struct Nominal {
 }
 
 /// Settle the machine in straight running at `speed` [m/s] for `settle_s`
-/// [s]: start rolling without slip, a PI loop on the drive torque (split
-/// by the vehicle's front share) holds the forward speed of A, the
-/// feed-forward being the drag times the rear radius; then freeze the torque.
+/// [s]: start rolling without slip, the modal speed loop
+/// ([`SpeedLoop::modal`]: PI on the drive torque split by the vehicle's
+/// front share, the drag times the rear radius fed forward) holds the
+/// forward speed of A; then freeze the torque.
 pub fn settle(m: &mut Machine, speed: f64, settle_s: f64) -> Result<Nominal, ModesError> {
     m.set_straight_running(speed);
-    let mass: f64 = m.inertias.iter().map(|&(_, mass, _)| mass).sum();
-    let radius = m.tires[0].radius;
-    let kp = mass * radius / SETTLE_SPEED_TIME_CONSTANT_S;
-    let ki = kp / SETTLE_INTEGRAL_TIME_S;
-    let a = &m.vehicle.aero;
-    let feed = if m.config.aero {
-        0.5 * a.air_density * a.drag_area * speed * speed * radius
-    } else {
-        0.0
-    };
-    let split = m.vehicle.drive.front_split;
-    let dt = m.config.dt_s;
-    let steps = (settle_s / dt).round() as usize;
-    let mut integral = 0.0;
-    let mut torque = feed;
-    for _ in 0..steps {
-        let e = speed - m.observe().u;
-        integral += e * dt;
-        torque = feed + kp * e + ki * integral;
-        let inputs = Inputs {
-            tau_rear: torque * (1.0 - split),
-            tau_front: torque * split,
-            tau_steer: 0.0,
-        };
-        m.advance(&inputs, dt).map_err(ModesError::Settle)?;
-    }
-    let inputs = Inputs {
-        tau_rear: torque * (1.0 - split),
-        tau_front: torque * split,
-        tau_steer: 0.0,
-    };
+    let speed_loop = SpeedLoop::modal(m, speed);
+    let run = speed_loop
+        .run(
+            m,
+            speed,
+            Until::Elapsed {
+                duration_s: settle_s,
+            },
+        )
+        .map_err(ModesError::Settle)?;
+    let inputs = speed_loop.inputs(run.command_nm);
     let layout = StateLayout::of(m);
     let mut z = state::get(m, &layout);
     // Straight running is mirror-symmetric: remove the round-off asymmetry.
@@ -101,7 +80,7 @@ pub fn settle(m: &mut Machine, speed: f64, settle_s: f64) -> Result<Nominal, Mod
         }
     }
     Ok(Nominal {
-        sets: m.engine.sets.clone(),
+        sets: m.state.sets.clone(),
         z,
         inputs,
         layout,

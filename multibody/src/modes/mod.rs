@@ -204,7 +204,7 @@ pub fn about(
 ) -> Result<Analysis, ModesError> {
     let (h, p) = (settings.horizon_s, settings.perturbation);
     let speed = nominal.speed;
-    let dt = m.config.dt_s;
+    let dt = m.desc.config.dt_s;
     let horizon = (h / dt).round().max(1.0) * dt;
     let phi = jacobian::step_map_jacobian(m, nominal, horizon, p)?;
     let weights = Weights { speed };

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::attitude::attitude;
 use crate::axes::{to_engine, to_paper};
-use crate::engine::{Engine, Sets};
+use crate::engine::{Sets, Stepper};
 use crate::machine::Machine;
 use crate::slip::SlipState;
 
@@ -83,7 +83,7 @@ impl StateLayout {
     /// The layout of a machine's configuration.
     pub fn of(m: &Machine) -> Self {
         use Component::*;
-        let free = m.rig.fork_dof.is_some();
+        let free = m.desc.rig.fork_dof.is_some();
         let mut c = vec![Height, Roll, Pitch, Steer];
         if free {
             c.extend([Fork, Swingarm]);
@@ -93,7 +93,7 @@ impl StateLayout {
             c.extend([ForkRate, SwingarmRate]);
         }
         c.extend([RearSpin, FrontSpin]);
-        if m.config.relaxation {
+        if m.desc.config.relaxation {
             c.extend([RearLambda, RearTanAlpha, FrontLambda, FrontTanAlpha]);
         }
         Self { components: c }
@@ -123,7 +123,7 @@ fn yaw_rotation(yaw: f64) -> Rotation {
 /// The machine's reduced state in `layout`.
 pub fn get(m: &Machine, layout: &StateLayout) -> Vec<f64> {
     use Component::*;
-    let main = m.body(m.rig.main_frame);
+    let main = m.body(m.desc.rig.main_frame);
     let (yaw, roll, pitch) = attitude(main.rotation);
     let back = yaw_rotation(yaw).inverse();
     let vel = to_paper(back * main.linvel);
@@ -137,24 +137,24 @@ pub fn get(m: &Machine, layout: &StateLayout) -> Vec<f64> {
             Height => main.position.z,
             Roll => roll,
             Pitch => pitch,
-            Steer => m.coord(m.rig.steer),
-            Fork => coord(m.rig.fork_dof),
-            Swingarm => coord(m.rig.swingarm_dof),
+            Steer => m.coord(m.desc.rig.steer),
+            Fork => coord(m.desc.rig.fork_dof),
+            Swingarm => coord(m.desc.rig.swingarm_dof),
             U => vel[0],
             V => vel[1],
             W => vel[2],
             RollRate => ang[0],
             PitchRate => ang[1],
             YawRate => ang[2],
-            SteerRate => m.rate(m.rig.steer),
-            ForkRate => rate(m.rig.fork_dof),
-            SwingarmRate => rate(m.rig.swingarm_dof),
-            RearSpin => m.rate(m.rig.rear_spin),
-            FrontSpin => m.rate(m.rig.front_spin),
-            RearLambda => m.slips[0].lambda,
-            RearTanAlpha => m.slips[0].tan_alpha,
-            FrontLambda => m.slips[1].lambda,
-            FrontTanAlpha => m.slips[1].tan_alpha,
+            SteerRate => m.rate(m.desc.rig.steer),
+            ForkRate => rate(m.desc.rig.fork_dof),
+            SwingarmRate => rate(m.desc.rig.swingarm_dof),
+            RearSpin => m.rate(m.desc.rig.rear_spin),
+            FrontSpin => m.rate(m.desc.rig.front_spin),
+            RearLambda => m.state.slips[0].lambda,
+            RearTanAlpha => m.state.slips[0].tan_alpha,
+            FrontLambda => m.state.slips[1].lambda,
+            FrontTanAlpha => m.state.slips[1].tan_alpha,
         })
         .collect()
 }
@@ -166,10 +166,9 @@ pub fn get(m: &Machine, layout: &StateLayout) -> Vec<f64> {
 pub fn set(m: &mut Machine, base: &Sets, layout: &StateLayout, z: &[f64]) {
     use Component::*;
     let get = |c: Component| layout.index(c).map_or(0.0, |i| z[i]);
-    let mut engine = Engine::new(m.engine.gravity, m.config.substeps);
-    engine.sets = base.clone();
-    m.engine = engine;
-    let rig = m.rig;
+    m.stepper = Stepper::new(m.desc.gravity, m.desc.config.substeps);
+    m.state.sets = base.clone();
+    let rig = m.desc.rig;
     m.set_coords(&[
         (Some(rig.steer), get(Steer)),
         (rig.fork_dof, get(Fork)),
@@ -179,12 +178,12 @@ pub fn set(m: &mut Machine, base: &Sets, layout: &StateLayout, z: &[f64]) {
     // in the engine's (a half turn about x apart).
     let rotation = Rotation::from_rotation_x(get(Roll)) * Rotation::from_rotation_y(-get(Pitch));
     let main = rig.main_frame;
-    let mut pose = *m.engine.sets.bodies[main].position();
+    let mut pose = *m.state.sets.bodies[main].position();
     pose.translation = Vector::new(0.0, 0.0, get(Height));
     pose.rotation = rotation;
-    m.engine.sets.bodies[main].set_position(pose, false);
+    m.state.sets.bodies[main].set_position(pose, false);
     {
-        let sets = &mut m.engine.sets;
+        let sets = &mut m.state.sets;
         let mb = sets
             .multibody_joints
             .get_multibody_mut(rig.multibody)
@@ -194,7 +193,7 @@ pub fn set(m: &mut Machine, base: &Sets, layout: &StateLayout, z: &[f64]) {
     }
     let lin = to_engine([get(U), get(V), get(W)]);
     let ang = to_engine([get(RollRate), get(PitchRate), get(YawRate)]);
-    let ratio = m.vehicle.flywheels.rear.ratio;
+    let ratio = m.desc.vehicle.flywheels.rear.ratio;
     let mut v = m.multibody_mut().generalized_velocity_mut();
     for k in 0..3 {
         v[k] = lin[k];
@@ -213,7 +212,7 @@ pub fn set(m: &mut Machine, base: &Sets, layout: &StateLayout, z: &[f64]) {
         v[d.index] = ratio * get(RearSpin);
     }
     {
-        let sets = &mut m.engine.sets;
+        let sets = &mut m.state.sets;
         let mb = sets
             .multibody_joints
             .get_multibody_mut(rig.multibody)
@@ -221,8 +220,8 @@ pub fn set(m: &mut Machine, base: &Sets, layout: &StateLayout, z: &[f64]) {
         mb.forward_kinematics(&sets.bodies, false);
         mb.update_rigid_bodies(&mut sets.bodies, true);
     }
-    if m.config.relaxation {
-        m.slips = [
+    if m.desc.config.relaxation {
+        m.state.slips = [
             SlipState {
                 lambda: get(RearLambda),
                 tan_alpha: get(RearTanAlpha),
@@ -233,6 +232,6 @@ pub fn set(m: &mut Machine, base: &Sets, layout: &StateLayout, z: &[f64]) {
             },
         ];
     }
-    m.t = 0.0;
-    m.airborne = [0.0; 2];
+    m.state.t = 0.0;
+    m.state.airborne = [0.0; 2];
 }

@@ -3,7 +3,6 @@
 //! the tires, forces, the engine's step) and the failure checks on the
 //! bodies; a failing interval is rolled back.
 
-use rapier3d_f64::prelude::{MultibodyJointSet, RigidBodySet};
 use vehicle::WheelId;
 
 use crate::actuation::Inputs;
@@ -11,21 +10,8 @@ use crate::attitude::roll_of;
 use crate::config::Suspension;
 use crate::error::Failure;
 use crate::machine::{BOTTOMING_MARGIN_M, DIVERGENCE_RATE_RADPS, DIVERGENCE_SPEED_MPS, Machine};
-use crate::slip::{SlipState, relax};
+use crate::slip::relax;
 use crate::wheel::evaluate;
-
-/// State that a failing interval rolls back: of the world only the parts a
-/// step of the machine changes (its bodies and its multibody); the machine
-/// has no colliders, impulse joints or soft bodies, and nothing sleeps.
-struct Snapshot {
-    bodies: RigidBodySet,
-    multibody_joints: MultibodyJointSet,
-    t: f64,
-    slips: [SlipState; 2],
-    airborne: [f64; 2],
-    inputs: Inputs,
-    chatter: crate::chatter::Detector,
-}
 
 impl Machine {
     /// Integrate over `dt` [s] with `inputs` held, in steps of at most
@@ -35,29 +21,16 @@ impl Machine {
         if dt.is_nan() || dt <= 0.0 {
             return Ok(());
         }
-        let nominal = (dt / self.config.dt_s - 1e-9).ceil().max(1.0) as usize;
+        let nominal = (dt / self.desc.config.dt_s - 1e-9).ceil().max(1.0) as usize;
         let n = nominal.max(self.stiffness_substeps(dt, nominal));
-        self.spend(n, nominal, self.t + dt)?;
+        self.spend(n, nominal, self.state.t + dt)?;
         let h = dt / n as f64;
-        let snapshot = Snapshot {
-            bodies: self.engine.sets.bodies.clone(),
-            multibody_joints: self.engine.sets.multibody_joints.clone(),
-            t: self.t,
-            slips: self.slips,
-            airborne: self.airborne,
-            inputs: self.inputs,
-            chatter: self.chatter,
-        };
-        self.inputs = *inputs;
+        // The snapshot is the state: the work just counted stays counted.
+        let snapshot = self.state.clone();
+        self.state.inputs = *inputs;
         for _ in 0..n {
             if let Err(f) = self.step(inputs, h) {
-                self.engine.sets.bodies = snapshot.bodies;
-                self.engine.sets.multibody_joints = snapshot.multibody_joints;
-                self.t = snapshot.t;
-                self.slips = snapshot.slips;
-                self.airborne = snapshot.airborne;
-                self.inputs = snapshot.inputs;
-                self.chatter = snapshot.chatter;
+                self.state = snapshot;
                 return Err(f);
             }
         }
@@ -68,31 +41,36 @@ impl Machine {
         // Relaxed slips advance first with the current contact velocities
         // and the forces use the advanced state: a lagging state would act
         // as a negative damper (−k h) on the tread spring at low speed.
-        let wheels = if self.config.relaxation {
+        let wheels = if self.desc.config.relaxation {
             WheelId::BOTH.map(|w| {
                 let i = w as usize;
                 let now = self.touch(w);
-                let next = relax(self.slips[i], &now.kinematics, self.tires[i].relaxation, h);
-                self.slips[i] = next;
+                let next = relax(
+                    self.state.slips[i],
+                    &now.kinematics,
+                    self.desc.tires[i].relaxation,
+                    h,
+                );
+                self.state.slips[i] = next;
                 // The state has not moved: the contact found for the slips
                 // is the one the forces act at.
-                evaluate(&self.config, &self.tires[i], &now, next)
+                evaluate(&self.desc.config, &self.desc.tires[i], &now, next)
             })
         } else {
             WheelId::BOTH.map(|w| self.wheel(w))
         };
-        let t_end = self.t + h;
-        if self.config.tires_enabled {
+        let t_end = self.state.t + h;
+        if self.desc.config.tires_enabled {
             for (i, (w, e)) in WheelId::BOTH.iter().zip(&wheels).enumerate() {
                 let name = if *w == WheelId::Rear { "rear" } else { "front" };
-                if e.forces.sigma > self.tires[i].params.slip_limit {
+                if e.forces.sigma > self.desc.tires[i].params.slip_limit {
                     return Err(Failure::TireLost {
                         t_s: t_end,
                         wheel: name.into(),
                         sigma: e.forces.sigma,
                     });
                 }
-                if let Some(c) = self.chatter.push(i, e.forces.x, e.forces.y, e.load) {
+                if let Some(c) = self.state.chatter.push(i, e.forces.x, e.forces.y, e.load) {
                     return Err(Failure::Chatter {
                         t_s: t_end,
                         wheel: name.into(),
@@ -100,27 +78,27 @@ impl Machine {
                     });
                 }
                 if e.contact.penetration > 0.0 {
-                    self.airborne[i] = 0.0;
+                    self.state.airborne[i] = 0.0;
                 } else {
-                    self.airborne[i] += h;
-                    if self.airborne[i] > self.config.airborne_limit_s {
+                    self.state.airborne[i] += h;
+                    if self.state.airborne[i] > self.desc.config.airborne_limit_s {
                         return Err(Failure::WheelLeftRoad {
                             t_s: t_end,
                             wheel: name.into(),
-                            airborne_s: self.airborne[i],
+                            airborne_s: self.state.airborne[i],
                         });
                     }
                 }
             }
         }
         self.apply_forces(inputs, &wheels);
-        self.engine.step(h);
-        self.t = t_end;
+        self.stepper.step(&mut self.state.sets, h);
+        self.state.t = t_end;
         self.check(t_end)
     }
 
     fn check(&self, t_s: f64) -> Result<(), Failure> {
-        for &(h, _, _) in &self.inertias {
+        for &(h, _, _) in &self.desc.inertias {
             let b = self.body(h);
             let (speed, rate) = (b.linvel.length(), b.angvel.length());
             let what = if !b.position.is_finite() {
@@ -143,13 +121,13 @@ impl Machine {
             if let Some(what) = what {
                 return Err(Failure::Diverged {
                     t_s,
-                    what: format!("the {}'s {what}", self.rig.body_name(h)),
+                    what: format!("the {}'s {what}", self.desc.rig.body_name(h)),
                 });
             }
         }
-        if self.config.tires_enabled {
-            let roll = roll_of(self.body(self.rig.main_frame).rotation);
-            if roll.abs() > self.config.capsize_roll_rad {
+        if self.desc.config.tires_enabled {
+            let roll = roll_of(self.body(self.desc.rig.main_frame).rotation);
+            if roll.abs() > self.desc.config.capsize_roll_rad {
                 return Err(Failure::Capsized {
                     t_s,
                     roll_rad: roll,
@@ -157,10 +135,12 @@ impl Machine {
             }
         }
         for (name, (x, _), law) in [
-            ("fork", self.fork_state(), self.susp.fork),
-            ("swingarm", self.swingarm_state(), self.susp.swingarm),
+            ("fork", self.fork_state(), self.desc.susp.fork),
+            ("swingarm", self.swingarm_state(), self.desc.susp.swingarm),
         ] {
-            if self.config.suspension == Suspension::Free && x >= law.travel - BOTTOMING_MARGIN_M {
+            if self.desc.config.suspension == Suspension::Free
+                && x >= law.travel - BOTTOMING_MARGIN_M
+            {
                 return Err(Failure::SuspensionBottomed {
                     t_s,
                     suspension: name.into(),
@@ -177,7 +157,7 @@ impl Machine {
     /// (relaxation off, as in the equivalence configuration); the relaxed
     /// slip states are integrated exactly.
     pub(crate) fn stiffness_substeps(&self, dt: f64, n: usize) -> usize {
-        let c = &self.config;
+        let c = &self.desc.config;
         if !c.stiffness_substeps || !c.tires_enabled || c.relaxation {
             return n;
         }

@@ -14,17 +14,18 @@ impl Machine {
     /// Replace the forces queued on every body by those of the current
     /// state under `inputs`, with the tires `wheels` (rear, front).
     pub(crate) fn apply_forces(&mut self, inputs: &Inputs, wheels: &[WheelEval; 2]) {
-        let main = self.body(self.rig.main_frame);
-        let head = self.body(self.rig.steering_head);
-        let sliders = self.body(self.rig.sliders);
-        let swingarm = self.body(self.rig.swingarm);
+        let main = self.body(self.desc.rig.main_frame);
+        let head = self.body(self.desc.rig.steering_head);
+        let sliders = self.body(self.desc.rig.sliders);
+        let swingarm = self.body(self.desc.rig.swingarm);
         let fork = self.fork_state();
         let swing = self.swingarm_state();
-        let steer_rate = self.rate(self.rig.steer);
-        let damped = self.config.dampers;
-        let force_point = self.config.force_point;
-        let rig = self.rig;
-        let bodies = &mut self.engine.sets.bodies;
+        let steer_rate = self.rate(self.desc.rig.steer);
+        let damped = self.desc.config.dampers;
+        let force_point = self.desc.config.force_point;
+        let d = &*self.desc;
+        let rig = d.rig;
+        let bodies = &mut self.state.sets.bodies;
         for h in [
             Some(rig.main_frame),
             rig.rider,
@@ -56,7 +57,7 @@ impl Machine {
         // Rider torques: drive pairs about the axles, steering pair about the axis.
         let right_sw = swingarm.rotation * to_engine([0.0, 1.0, 0.0]);
         let right_sl = sliders.rotation * to_engine([0.0, 1.0, 0.0]);
-        let axis = main.rotation * to_engine(self.layout.steer_axis_down);
+        let axis = main.rotation * to_engine(d.layout.steer_axis_down);
         torque_pair(
             bodies,
             rig.rear_wheel,
@@ -70,7 +71,7 @@ impl Machine {
             -right_sl * inputs.tau_front,
         );
         let damper = if damped {
-            self.vehicle.steering.damper * steer_rate
+            d.vehicle.steering.damper * steer_rate
         } else {
             0.0
         };
@@ -82,8 +83,8 @@ impl Machine {
         );
         // Suspensions.
         if rig.fork_dof.is_some() {
-            let up = head.rotation * to_engine(self.layout.steer_axis_down) * -1.0;
-            let f = self.susp.fork.force(fork.0, fork.1, damped);
+            let up = head.rotation * to_engine(d.layout.steer_axis_down) * -1.0;
+            let f = d.susp.fork.force(fork.0, fork.1, damped);
             force_pair(
                 bodies,
                 rig.sliders,
@@ -94,27 +95,27 @@ impl Machine {
         }
         if rig.swingarm_dof.is_some() {
             let left = main.rotation * to_engine([0.0, -1.0, 0.0]);
-            let t = self.susp.swingarm.force(swing.0, swing.1, damped) * self.susp.lever;
+            let t = d.susp.swingarm.force(swing.0, swing.1, damped) * d.susp.lever;
             torque_pair(bodies, rig.swingarm, rig.main_frame, -left * t);
         }
         // Drag at the centre of pressure (a point of the main frame).
-        if self.config.aero {
-            let a = &self.vehicle.aero;
+        if d.config.aero {
+            let a = &d.vehicle.aero;
             let cp = main.position
                 + main.rotation
-                    * (to_engine(self.layout.centre_of_pressure)
-                        - to_engine(self.split.main_frame.centre));
+                    * (to_engine(d.layout.centre_of_pressure)
+                        - to_engine(d.split.main_frame.centre));
             let v = main.linvel + main.angvel.cross(cp - main.position);
             let f = drag(a.air_density, a.drag_area, v);
-            let at = if self.config.drag_at_ground {
-                self.ground.probe(cp).point
+            let at = if d.config.drag_at_ground {
+                d.ground.probe(cp).point
             } else {
                 cp
             };
             bodies[rig.main_frame].add_force_at_point(f, at, false);
         }
-        if self.external_torque != Vector::ZERO {
-            bodies[rig.main_frame].add_torque(self.external_torque, false);
+        if self.state.external_torque != Vector::ZERO {
+            bodies[rig.main_frame].add_torque(self.state.external_torque, false);
         }
     }
 }
