@@ -7,7 +7,7 @@ mod common;
 
 use std::sync::Arc;
 
-use multibody::road::FrictionPatch;
+use multibody::road::{FrictionPatch, HeightGrid, Surface};
 use multibody::{Config, Description, Inputs, Machine, Road, State, Suspension};
 
 /// Speed of the runs [m/s].
@@ -25,6 +25,17 @@ const STEER_PEAK_NM: f64 = 8.0;
 const DRIVE_NM: f64 = 40.0;
 /// Friction scale of the low-grip road [-].
 const LOW_MU: f64 = 0.6;
+/// Start of the bump of the bumpy road, ahead of the front wheel and
+/// within the run's reach [m].
+const BUMP_X0_M: f64 = 2.0;
+/// Grid spacing of the bump along x [m].
+const BUMP_DX_M: f64 = 0.1;
+/// Grid lines of the bump along x [-].
+const BUMP_LINES: usize = 11;
+/// Height of the bump [m].
+const BUMP_HEIGHT_M: f64 = 0.005;
+/// Half-width of the bump's grid across the road [m].
+const BUMP_HALF_WIDTH_M: f64 = 1.0;
 
 /// The inputs of interval `k`: a drive torque and a steering torque that
 /// changes sign, so that the state is far from any symmetric one.
@@ -112,14 +123,29 @@ fn machines_of_one_description_step_alike() {
 }
 
 /// Reference: the road enters the description only through its ground and
-/// its configuration's road; a description moved to the flat road
-/// (`Description::on_road`) must be the one built on the flat road.
-/// Bug caught: `on_road` keeping the old ground (or friction map), which
-/// the cruising torque relies on to settle on a flat road.
+/// its configuration's road; a description of a bumpy low-grip road moved
+/// to the flat road (`Description::on_road`) must be the one built on the
+/// flat road.
+/// Bug caught: `on_road` keeping the old ground (the bump) or friction map,
+/// which the cruising torque relies on to settle on a flat road.
 #[test]
 fn a_description_moved_to_another_road_is_the_one_built_there() {
     let v = common::vehicle();
+    let bump = (0..BUMP_LINES)
+        .map(|i| {
+            let h =
+                BUMP_HEIGHT_M * (std::f64::consts::PI * i as f64 / (BUMP_LINES - 1) as f64).sin();
+            vec![h; 3]
+        })
+        .collect();
     let low = Road {
+        surface: Surface::HeightField(HeightGrid {
+            x0: BUMP_X0_M,
+            y0: -BUMP_HALF_WIDTH_M,
+            dx: BUMP_DX_M,
+            dy: BUMP_HALF_WIDTH_M,
+            heights: bump,
+        }),
         friction: vec![FrictionPatch {
             x_min: f64::NEG_INFINITY,
             x_max: f64::INFINITY,
@@ -128,7 +154,6 @@ fn a_description_moved_to_another_road_is_the_one_built_there() {
             scale: LOW_MU,
         }]
         .into(),
-        ..Road::default()
     };
     let on_low = Config {
         road: low,

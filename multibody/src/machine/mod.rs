@@ -27,7 +27,7 @@ pub use state::{State, Work};
 use crate::axes::to_engine;
 use crate::bodies::Split;
 use crate::config::Config;
-use crate::engine::Stepper;
+use crate::engine::{Sets, Stepper};
 use crate::error::BuildError;
 use crate::layout::Layout;
 use crate::suspension::Suspensions;
@@ -80,10 +80,10 @@ impl Machine {
     /// A machine of `desc` (shared, not copied), standing still in its static
     /// configuration at t = 0.
     pub fn from_description(desc: Arc<Description>) -> Self {
-        let (engine, _) = desc.world();
+        // An empty world until `set_straight_running` builds the machine's.
         let mut m = Self {
-            state: State::at_start(engine.sets),
-            stepper: engine.stepper,
+            state: State::at_start(Sets::default()),
+            stepper: Stepper::new(desc.gravity, desc.config.substeps),
             desc,
         };
         m.set_straight_running(0.0);
