@@ -55,9 +55,10 @@ impl Inputs {
     /// The drive torque `total` [N m] split by the front share `front_split`
     /// ξ [-]: ((1 − ξ) τ, ξ τ) on the rear and front wheels, no steering torque.
     pub fn drive(total: f64, front_split: f64) -> Self {
+        let (tau_rear, tau_front) = vehicle::split_drive(total, front_split);
         Self {
-            tau_rear: (1.0 - front_split) * total,
-            tau_front: front_split * total,
+            tau_rear,
+            tau_front,
             tau_steer: 0.0,
         }
     }

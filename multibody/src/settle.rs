@@ -135,8 +135,8 @@ impl SpeedLoop {
     pub fn cruise(m: &Machine, front_split: f64) -> Self {
         let v = &m.description().vehicle;
         // Wheel forces per unit of total torque: (1 − ξ)/Rr + ξ/Rf [1/m].
-        let per_nm =
-            (1.0 - front_split) / v.radius(WheelId::Rear) + front_split / v.radius(WheelId::Front);
+        let (rear_share, front_share) = vehicle::split_drive(1.0, front_split);
+        let per_nm = rear_share / v.radius(WheelId::Rear) + front_share / v.radius(WheelId::Front);
         let kp = v.total_mass() / per_nm / CRUISE_SPEED_TIME_CONSTANT_S;
         Self {
             kp,
