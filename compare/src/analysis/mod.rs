@@ -1,6 +1,6 @@
 //! What the runs mean: model-against-model errors, per-run metrics, the
 //! steady-turn verification, the model family's steady turn and modes, the
-//! AWD metrics, the root loci and the modal report.
+//! AWD metrics, the slip regime's metrics, the root loci and the modal report.
 //! May use `scenario`, `observation`, `plant`, `run`, `parallel`; never `suite` or `report`.
 
 pub mod awd;
@@ -10,6 +10,7 @@ pub mod metrics;
 pub mod modal_report;
 pub mod multibody_locus;
 pub mod root_locus;
+pub mod slip_metrics;
 pub mod steady_family;
 pub mod steady_turn;
 pub mod trim_report;

@@ -14,7 +14,7 @@ use compare::report::staging::Staging;
 use compare::scenario::budget;
 use compare::suite::{Suite, SuiteConfig, SuiteRun};
 
-use super::{DEFAULT_VEHICLE, Outcome, outcome_of};
+use super::{DEFAULT_VEHICLE, Outcome};
 
 #[derive(Debug, Args)]
 pub(crate) struct CompareArgs {
@@ -67,14 +67,15 @@ pub(crate) fn run_suite(cfg: SuiteConfig, out: Option<&Path>, mcap: bool) -> Res
     Ok(run)
 }
 
-/// Whether every case of a suite ended `ok`.
+/// Whether every case of a suite ended as its manoeuvre declares
+/// (`[expected]`; without one: `ok`).
 pub(crate) fn suite_outcome(run: &SuiteRun) -> Outcome {
-    outcome_of(
-        run.summary
-            .manoeuvres
-            .iter()
-            .flat_map(|m| m.cases.iter().map(|c| c.status.as_str())),
-    )
+    let all = run
+        .summary
+        .manoeuvres
+        .iter()
+        .all(|m| m.cases.iter().all(|c| c.as_expected()));
+    if all { Outcome::Ok } else { Outcome::RunFailed }
 }
 
 pub(crate) fn cmd_compare(a: &CompareArgs) -> Result<Outcome> {

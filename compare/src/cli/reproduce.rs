@@ -14,7 +14,6 @@ use compare::analysis::steady_turn::{self, REPORT_FILE, RUN_DIR};
 use compare::report;
 use compare::report::output::{self, SUMMARY_FILE};
 use compare::report::staging::Staging;
-use compare::run;
 use compare::suite::SuiteConfig;
 
 use super::compare::{run_suite, suite_outcome};
@@ -86,15 +85,21 @@ pub(crate) fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
         .flat_map(|m| {
             m.cases
                 .iter()
-                .filter(|c| c.status != run::STATUS_OK)
+                .filter(|c| !c.as_expected())
                 .map(move |c| {
                     format!(
-                        "{} {} ({} at {} s)",
+                        "{} {} ({} at {} s; expected {}{})",
                         m.name,
                         c.model,
                         c.status,
                         c.failure_time_s
-                            .map_or_else(|| "?".to_string(), vehicle::fmt_value)
+                            .map_or_else(|| "-".to_string(), vehicle::fmt_value),
+                        c.outcome.expected_status.join(" or "),
+                        c.outcome
+                            .violations
+                            .iter()
+                            .map(|v| format!("; {v}"))
+                            .collect::<String>()
                     )
                 })
         })
@@ -104,7 +109,7 @@ pub(crate) fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
     }
     if !failed.is_empty() {
         eprintln!(
-            "runs that did not complete (see the report): {}",
+            "runs that did not end as their manoeuvre declares (see the report): {}",
             failed.join(", ")
         );
     }

@@ -35,6 +35,7 @@ use vehicle::friction::FrictionMap;
 
 pub use crate::scenario::check::ManoeuvreError;
 use crate::scenario::check::{Checker, parse_error};
+pub use crate::scenario::expected::Expected;
 use crate::scenario::profile::Profile;
 use crate::scenario::ranges;
 pub use crate::scenario::rider::{RiderSpec, RollLoop, SpeedLoop, YawRateLoop};
@@ -93,6 +94,10 @@ pub struct Manoeuvre {
     /// models only (the symbolic models refuse one by name).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub road: Option<RoadSection>,
+    /// The declared outcome: accepted statuses and slip bounds; absent:
+    /// every run must end `ok`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub expected: Option<Expected>,
 }
 
 fn default_control_rate() -> f64 {
@@ -313,6 +318,9 @@ impl Manoeuvre {
         if let Some(d) = &self.rider.distribution {
             d.check("rider.distribution", &k)?;
         }
+        if let Some(e) = &self.expected {
+            e.check("expected", &k)?;
+        }
         Ok(())
     }
 
@@ -335,6 +343,11 @@ impl Manoeuvre {
     /// Time of control tick `k`, k / control rate (not accumulated) [s].
     pub fn tick_time_s(&self, k: u64) -> f64 {
         k as f64 / self.control_rate_hz
+    }
+
+    /// The declared outcome (the default, every run `ok`, when absent).
+    pub fn expected_or_default(&self) -> Expected {
+        self.expected.clone().unwrap_or_default()
     }
 
     /// The drive split in force: the manoeuvre's, else `vehicle_split` [-].

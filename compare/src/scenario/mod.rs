@@ -7,6 +7,7 @@ pub mod budget;
 pub mod check;
 pub mod distribution;
 pub mod drive_control;
+pub mod expected;
 pub mod manoeuvre;
 pub mod profile;
 pub mod ranges;

@@ -93,6 +93,24 @@ pub enum Profile {
 }
 
 impl Profile {
+    /// The time after which the profile no longer changes [s]: 0 for a
+    /// constant, the switch, the ramp's or pulse's end, the table's last
+    /// time, the latest of a sum's terms; `None` for a sine without end.
+    pub fn last_change_s(&self) -> Option<f64> {
+        match self {
+            Profile::Constant { .. } => Some(0.0),
+            Profile::Step { t_s, .. } => Some(*t_s),
+            Profile::Ramp { t1_s, .. } => Some(*t1_s),
+            Profile::Pulse { t0_s, width_s, .. } => Some(t0_s + width_s),
+            Profile::Sine { t1_s, .. } => *t1_s,
+            Profile::Table { t_s, .. } => t_s.last().copied(),
+            Profile::Sum { terms } => terms
+                .iter()
+                .map(Profile::last_change_s)
+                .try_fold(0.0, |a: f64, t| t.map(|t| a.max(t))),
+        }
+    }
+
     /// The value at time `t` [s], in the unit of the signal.
     pub fn value(&self, t: f64) -> f64 {
         match self {

@@ -91,6 +91,10 @@ pub const SLIP_GAIN: Range = Range::new(
 );
 /// Speed floor of the slip estimate.
 pub const MIN_SLIP_SPEED: Range = Range::new(0.01, 10.0, "m/s", "a crawl to a jogging pace");
+/// Declared least peak |λ| of a run (`expected.rear_peak_slip_min`): up to
+/// the vehicle's largest `slip_limit` (a locked or spinning wheel).
+pub const EXPECTED_PEAK_SLIP: Range =
+    Range::new(0.0, 1e4, "-", "rolling to a wheel spinning far past lock");
 /// Time constants of the controller's filters.
 pub const FILTER_TIME_S: Range = Range::new(0.0, 10.0, "s", "none to far slower than a rider");
 
@@ -117,5 +121,7 @@ pub fn manoeuvre_ranges() -> Vec<(&'static str, Range)> {
         ("rider.traction.{kp,ki}", SLIP_GAIN),
         ("rider.traction.min_speed_mps", MIN_SLIP_SPEED),
         ("rider.distribution.acceleration_filter_s", FILTER_TIME_S),
+        ("expected.rear_peak_slip_min", EXPECTED_PEAK_SLIP),
+        ("expected.target_speed_mps", SPEED_TARGET),
     ]
 }

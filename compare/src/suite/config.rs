@@ -11,7 +11,7 @@ pub use crate::analysis::steady_family::toroidal_options;
 use crate::scenario::manoeuvre::{Manoeuvre, ManoeuvreError};
 use crate::scenario::sweep::{self, SweepManoeuvre};
 use crate::suite::table::{
-    DEFAULT_VEHICLE, MANOEUVRE_DIR, MODELS, ROOT_LOCUS_SPEEDS_MPS, SINGLE_CASE, SUITE_FILES,
+    DEFAULT_VEHICLE, LOW_GRIP_DIR, LOW_GRIP_FILES, MANOEUVRE_DIR, MODELS, ROOT_LOCUS_SPEEDS_MPS, SINGLE_CASE, SUITE_FILES,
     SYMBOLIC, SYMBOLIC_TOROIDAL,
 };
 
@@ -101,7 +101,8 @@ pub fn root_locus_speeds() -> Vec<f64> {
 }
 
 impl SuiteConfig {
-    /// The paper suite: every file of [`SUITE_FILES`], every model of
+    /// The paper suite: every file of [`SUITE_FILES`], then the low-grip
+    /// scenarios of [`LOW_GRIP_FILES`], every model of
     /// [`MODELS`], the root locus; paths under `repo_root`.
     pub fn paper(repo_root: &Path) -> Self {
         Self {
@@ -109,6 +110,11 @@ impl SuiteConfig {
             manoeuvre_files: SUITE_FILES
                 .iter()
                 .map(|f| repo_root.join(MANOEUVRE_DIR).join(f))
+                .chain(
+                    LOW_GRIP_FILES
+                        .iter()
+                        .map(|f| repo_root.join(MANOEUVRE_DIR).join(LOW_GRIP_DIR).join(f)),
+                )
                 .collect(),
             models: MODELS.iter().map(|m| m.to_string()).collect(),
             symbolic_options: workbench_symbolic_options(),

@@ -10,6 +10,7 @@ use crate::analysis::comparison::{self, Comparison, ComparisonError, ErrorPoint}
 use crate::analysis::metrics::{
     PAPER_FIG7_LOADS_N, acceleration_window, at_time, exact_slip, metrics,
 };
+use crate::analysis::slip_metrics::slip_metrics;
 use crate::analysis::steady_family;
 use crate::analysis::steady_turn::PAPER;
 use crate::run::RunResult;
@@ -129,6 +130,9 @@ impl Suite {
 
 /// The summary of one run.
 fn case_summary(r: &JobRun) -> CaseSummary {
+    let m = &r.job.manoeuvre;
+    let metrics = metrics(&r.result, &r.balances);
+    let rear_peak = metrics.as_ref().map(|x| x.peak_rear_slip.lambda);
     CaseSummary {
         case: r.job.case.clone(),
         model: r.job.model.clone(),
@@ -137,7 +141,9 @@ fn case_summary(r: &JobRun) -> CaseSummary {
         failure_time_s: r.result.failure_time_s,
         failure_message: r.result.failure.as_ref().map(|f| f.message.clone()),
         samples: r.result.samples.len(),
-        metrics: metrics(&r.result, &r.balances),
+        slip: slip_metrics(m, &r.result.samples),
+        outcome: m.expected_or_default().judge(&r.result.status, rear_peak),
+        metrics,
         warnings: r.result.warnings.clone(),
     }
 }

@@ -14,8 +14,10 @@ use crate::analysis::family_modes::ModelModes;
 use crate::analysis::metrics::RunMetrics;
 use crate::analysis::multibody_locus::ModelLocus;
 use crate::analysis::root_locus::RootLocusPoint;
+use crate::analysis::slip_metrics::SlipMetrics;
 use crate::analysis::steady_family::FamilyRow;
 use crate::run::RunResult;
+use crate::scenario::expected::OutcomeCheck;
 use crate::suite::config::Job;
 
 /// One run's status and metrics.
@@ -40,6 +42,20 @@ pub struct CaseSummary {
     /// Adjustments the model made to the user's data, with the amounts.
     #[serde(default)]
     pub warnings: Vec<String>,
+    /// The slip regime's numbers (`analysis::slip_metrics`); null when the
+    /// run recorded no sample.
+    #[serde(default)]
+    pub slip: Option<SlipMetrics>,
+    /// The run's outcome against the manoeuvre's declaration (`[expected]`;
+    /// without one, every run must end `ok`).
+    pub outcome: OutcomeCheck,
+}
+
+impl CaseSummary {
+    /// Whether the run ended as its manoeuvre declares.
+    pub fn as_expected(&self) -> bool {
+        self.outcome.as_expected()
+    }
 }
 
 /// A model-against-model comparison of one case.

@@ -44,6 +44,26 @@ pub const SUITE_FILES: &[&str] = &[
     "awd_vs_rwd.toml",
     "torque_split_sweep.toml",
 ];
+/// Subdirectory of [`MANOEUVRE_DIR`] holding the low-grip scenarios.
+pub const LOW_GRIP_DIR: &str = "low_grip";
+/// The low-grip scenarios of issue 17 (wheel spin, lock, traction and
+/// distribution control), in [`LOW_GRIP_DIR`], in report order; each
+/// declares its outcome (`[expected]`). The paper suite runs them after
+/// [`SUITE_FILES`].
+pub const LOW_GRIP_FILES: &[&str] = &[
+    "accel_mu03_rwd.toml",
+    "accel_mu03_rwd_tc.toml",
+    "accel_mu03_awd_fixed.toml",
+    "accel_mu03_awd_fixed_tc.toml",
+    "accel_mu03_awd_load.toml",
+    "accel_mu03_awd_load_tc.toml",
+    "brake_mu04.toml",
+    "brake_mu04_lock_prevention.toml",
+    "wet_corner_exit.toml",
+    "wet_corner_exit_awd_tc.toml",
+    "accel_mu_split.toml",
+    "turn_low_mu_patch.toml",
+];
 /// Name of the steady-turn manoeuvre (Figs. 5, 6).
 pub const STEADY_TURN: &str = "steady_turn";
 /// Name of the minor steering-torque manoeuvre (Figs. 6, 8, 9).

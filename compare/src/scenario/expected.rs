@@ -1,0 +1,169 @@
+//! A manoeuvre's declared outcome (`[expected]`): the run statuses it
+//! accepts and optional bounds on its slip metrics. An uncontrolled run
+//! on a low-grip road may well spin its wheel out (`tire_lost`) or fall
+//! (`capsized`): declared, that is a result, and the suite's exit code is
+//! non-zero only where a run's outcome differs from its declaration.
+//!
+//! ```toml
+//! [expected]
+//! status = ["tire_lost"]        # accepted statuses; default ["ok"]
+//! rear_peak_slip_min = 0.15     # optional: rear peak |λ| at least this [-]
+//! target_speed_mps = 15.0       # optional: the metrics' time and distance to it
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::scenario::check::{Checker, ManoeuvreError};
+use crate::scenario::ranges;
+
+/// The status of a run that completed.
+pub const STATUS_OK: &str = "ok";
+
+/// The statuses a manoeuvre may declare: a completed run and every failure
+/// status of the two models (`symbolic::sim::Failure::status`,
+/// `multibody::Failure::status`, the run loop's `diverged`). A run that
+/// could not start (`not_started`) is never an expected outcome.
+pub const OUTCOME_STATUSES: &[&str] = &[
+    STATUS_OK,
+    "capsized",
+    "tire_lost",
+    "diverged",
+    "step_failure",
+    "wheel_left_road",
+    "suspension_bottomed",
+    "chatter",
+    "over_budget",
+];
+
+/// `[expected]`: what a manoeuvre declares its runs end with.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Expected {
+    /// The accepted statuses, any of [`OUTCOME_STATUSES`]; default `["ok"]`.
+    #[serde(default = "default_status")]
+    pub status: Vec<String>,
+    /// Least peak |λ| of the rear wheel over the run [-]; absent: no bound.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rear_peak_slip_min: Option<f64>,
+    /// A speed whose time and distance from the start the slip metrics
+    /// report (`analysis::slip_metrics`) [m/s]; absent: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target_speed_mps: Option<f64>,
+}
+
+fn default_status() -> Vec<String> {
+    vec![STATUS_OK.to_string()]
+}
+
+impl Default for Expected {
+    fn default() -> Self {
+        Self {
+            status: default_status(),
+            rear_peak_slip_min: None,
+            target_speed_mps: None,
+        }
+    }
+}
+
+/// How a run compares with its declaration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OutcomeCheck {
+    /// The accepted statuses.
+    pub expected_status: Vec<String>,
+    /// Whether the run's status is one of them.
+    pub status_as_expected: bool,
+    /// Every declared bound the run broke, with the amounts; empty when none.
+    pub violations: Vec<String>,
+}
+
+impl OutcomeCheck {
+    /// Whether the run ended as declared: an accepted status, every bound held.
+    pub fn as_expected(&self) -> bool {
+        self.status_as_expected && self.violations.is_empty()
+    }
+}
+
+impl Expected {
+    /// Check every field; `at` is the table's path (`expected`).
+    pub(crate) fn check(&self, at: &str, k: &Checker<'_>) -> Result<(), ManoeuvreError> {
+        let field = format!("{at}.status");
+        if self.status.is_empty() {
+            return Err(k.fail(&field, "[]", "must list at least one status"));
+        }
+        for (i, s) in self.status.iter().enumerate() {
+            if !OUTCOME_STATUSES.contains(&s.as_str()) {
+                return Err(k.fail(
+                    &format!("{field}[{i}]"),
+                    format!("\"{s}\""),
+                    format!("must be one of {}", OUTCOME_STATUSES.join(", ")),
+                ));
+            }
+        }
+        if let Some(v) = self.rear_peak_slip_min {
+            k.within(
+                &format!("{at}.rear_peak_slip_min"),
+                v,
+                &ranges::EXPECTED_PEAK_SLIP,
+            )?;
+        }
+        if let Some(v) = self.target_speed_mps {
+            k.within(
+                &format!("{at}.target_speed_mps"),
+                v,
+                &ranges::SPEED_TARGET,
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Compare a run's `status` and its rear peak |λ| (`None` without
+    /// samples) with this declaration.
+    pub fn judge(&self, status: &str, rear_peak_slip: Option<f64>) -> OutcomeCheck {
+        let mut violations = Vec::new();
+        if let Some(min) = self.rear_peak_slip_min {
+            match rear_peak_slip {
+                Some(p) if p >= min => {}
+                Some(p) => violations.push(format!(
+                    "rear peak |λ| = {} below the declared rear_peak_slip_min = {}",
+                    vehicle::fmt_value(p),
+                    vehicle::fmt_value(min)
+                )),
+                None => violations.push(format!(
+                    "no sample to check rear_peak_slip_min = {}",
+                    vehicle::fmt_value(min)
+                )),
+            }
+        }
+        OutcomeCheck {
+            expected_status: self.status.clone(),
+            status_as_expected: self.status.iter().any(|s| s == status),
+            violations,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference: the declaration's own rule (status among the accepted,
+    /// every bound held). Bug caught: a bound compared the wrong way, a
+    /// missing sample counted as a pass, the default not `["ok"]`.
+    #[test]
+    fn judge_compares_status_and_bound() {
+        let e = Expected::default();
+        assert!(e.judge("ok", None).as_expected());
+        assert!(!e.judge("tire_lost", Some(1.0)).as_expected());
+        let e = Expected {
+            status: vec!["tire_lost".into(), "capsized".into()],
+            rear_peak_slip_min: Some(0.15),
+            target_speed_mps: None,
+        };
+        assert!(e.judge("capsized", Some(0.15)).as_expected());
+        let low = e.judge("tire_lost", Some(0.149));
+        assert!(low.status_as_expected && !low.as_expected(), "{low:?}");
+        assert!(low.violations[0].contains("0.149"), "{low:?}");
+        assert!(!e.judge("tire_lost", None).as_expected());
+        assert!(!e.judge("ok", Some(0.9)).as_expected());
+    }
+}
