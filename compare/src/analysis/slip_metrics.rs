@@ -1,7 +1,7 @@
 //! The slip regime's numbers of one run (issue 17, item 6), from its
 //! samples alone: per tire the peak |λ|, the time past the traction
-//! control's slip target, the friction use √(X² + Y²)/(μ Z) (peak, time
-//! above [`FRICTION_USE_HIGH`]) and the slip energy; the speed gained and
+//! control's slip target, the friction use (peak, time above
+//! [`FRICTION_USE_HIGH`]) and the slip energy; the speed gained and
 //! the time and distance to a target speed; the deviation from the
 //! intended line. The series functions are pure and tested by hand.
 
@@ -27,7 +27,7 @@ pub struct WheelSlipMetrics {
     /// Time with λ > λ* or λ < −λ*_brake, the traction control's targets
     /// [s]; null when the manoeuvre has no traction control.
     pub time_above_target_s: Option<f64>,
-    /// Largest friction use √(X² + Y²)/(μ Z) [-].
+    /// Largest friction use, the ellipse norm of [`friction_use`] [-].
     pub friction_use_peak: f64,
     /// Time with friction use above [`FRICTION_USE_HIGH`] [s].
     pub friction_use_time_high_s: f64,
@@ -124,14 +124,41 @@ pub fn integral(t: &[f64], v: &[f64]) -> f64 {
         .sum()
 }
 
-/// A tire's friction use √(X² + Y²)/(μ Z) [-]; 0 where μ Z <
-/// [`MIN_GRIP_N`] (off the ground).
-pub fn friction_use(w: &WheelSignals) -> f64 {
+/// A tire's peak force coefficients, Dx/Zo and Dy/Zo: its friction
+/// ellipse's half-axes per unit load on a road of μ = 1 [-]. Both tire
+/// laws hold (X, Y) inside μ (Z/Zo)(Dx, Dy) (`vehicle::friction_ellipse`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PeakCoefficients {
+    /// Dx / Zo [-].
+    pub x: f64,
+    /// Dy / Zo [-].
+    pub y: f64,
+}
+
+impl PeakCoefficients {
+    /// Of a tire's parameters.
+    pub fn of(t: &vehicle::TireParams) -> Self {
+        Self {
+            x: t.dx / t.nominal_load,
+            y: t.dy / t.nominal_load,
+        }
+    }
+
+    /// Of a perfectly rough tire (Dx = Dy = Zo): friction use becomes
+    /// the issue's √(X² + Y²)/(μ Z).
+    pub const UNIT: Self = Self { x: 1.0, y: 1.0 };
+}
+
+/// A tire's friction use: the norm of (X, Y) in its friction ellipse,
+/// √((X/(μ Z cx))² + (Y/(μ Z cy))²) with `peak` = (cx, cy) [-]; 1 on the
+/// ellipse. With [`PeakCoefficients::UNIT`] it is √(X² + Y²)/(μ Z). 0 where
+/// μ Z < [`MIN_GRIP_N`] (off the ground).
+pub fn friction_use(w: &WheelSignals, peak: PeakCoefficients) -> f64 {
     let grip = w.mu * w.fz;
     if grip < MIN_GRIP_N {
         0.0
     } else {
-        w.fx.hypot(w.fy) / grip
+        (w.fx / (grip * peak.x)).hypot(w.fy / (grip * peak.y))
     }
 }
 
@@ -148,9 +175,10 @@ fn wheel(
     w: &[WheelSignals],
     power: &[f64],
     targets: Option<(f64, f64)>,
+    peak: PeakCoefficients,
 ) -> WheelSlipMetrics {
     let lambda: Vec<f64> = w.iter().map(|w| w.lambda).collect();
-    let used: Vec<f64> = w.iter().map(friction_use).collect();
+    let used: Vec<f64> = w.iter().map(|w| friction_use(w, peak)).collect();
     let time_above_target_s = targets.map(|(drive, brake)| {
         let neg: Vec<f64> = lambda.iter().map(|l| -l).collect();
         time_above(t, &lambda, drive) + time_above(t, &neg, brake)
@@ -164,8 +192,13 @@ fn wheel(
     }
 }
 
-/// The slip regime's numbers of a run of `m`; `None` without samples.
-pub fn slip_metrics(m: &Manoeuvre, samples: &[Sample]) -> Option<SlipMetrics> {
+/// The slip regime's numbers of a run of `m`, the tires' peak
+/// coefficients (rear, front) given; `None` without samples.
+pub fn slip_metrics(
+    m: &Manoeuvre,
+    samples: &[Sample],
+    peaks: [PeakCoefficients; 2],
+) -> Option<SlipMetrics> {
     let first = samples.first()?.observation;
     let last = samples.last()?.observation;
     let t: Vec<f64> = samples.iter().map(|s| s.t_s).collect();
@@ -205,8 +238,20 @@ pub fn slip_metrics(m: &Manoeuvre, samples: &[Sample]) -> Option<SlipMetrics> {
         }
     };
     Some(SlipMetrics {
-        rear: wheel(&t, &rear, &rear_p, traction.map(|x| x.targets(false))),
-        front: wheel(&t, &front, &front_p, traction.map(|x| x.targets(true))),
+        rear: wheel(
+            &t,
+            &rear,
+            &rear_p,
+            traction.map(|x| x.targets(false)),
+            peaks[0],
+        ),
+        front: wheel(
+            &t,
+            &front,
+            &front_p,
+            traction.map(|x| x.targets(true)),
+            peaks[1],
+        ),
         speed_gained_mps: last.speed - first.speed,
         target_speed_mps,
         time_to_target_s: reach.map(|r| r.0),
@@ -251,8 +296,9 @@ mod tests {
     }
 
     /// Reference: a 3-4-5 triangle: X = 300, Y = 400 on μ Z = 0.5 × 1000
-    /// uses 500 / 500 = 1; off the ground it is 0, not infinite. Bug
-    /// caught: μ left out, X alone, a division by a zero load.
+    /// uses 500 / 500 = 1 with unit coefficients; with cx = 0.6, cy = 0.8
+    /// it is √(1² + 1²); off the ground it is 0, not infinite. Bug caught:
+    /// μ left out, X alone, the half-axes swapped, a division by a zero load.
     #[test]
     fn friction_use_is_the_ellipse_norm_over_mu_z() {
         let w = WheelSignals {
@@ -262,9 +308,11 @@ mod tests {
             mu: 0.5,
             ..Default::default()
         };
-        assert_eq!(friction_use(&w), 1.0);
+        assert_eq!(friction_use(&w, PeakCoefficients::UNIT), 1.0);
+        let p = PeakCoefficients { x: 0.6, y: 0.8 };
+        assert!((friction_use(&w, p) - 2f64.sqrt()).abs() < 1e-12);
         let air = WheelSignals { fz: 0.0, ..w };
-        assert_eq!(friction_use(&air), 0.0);
+        assert_eq!(friction_use(&air, p), 0.0);
     }
 
     /// Reference: plane geometry: a point 1 m ahead and 2 m right of the

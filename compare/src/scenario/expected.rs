@@ -9,7 +9,12 @@
 //! status = ["tire_lost"]        # accepted statuses; default ["ok"]
 //! rear_peak_slip_min = 0.15     # optional: rear peak |λ| at least this [-]
 //! target_speed_mps = 15.0       # optional: the metrics' time and distance to it
+//!
+//! [expected.models]             # optional: one model's own accepted statuses
+//! symbolic = ["tire_lost"]
 //! ```
+
+use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
@@ -49,6 +54,10 @@ pub struct Expected {
     /// report (`analysis::slip_metrics`) [m/s]; absent: none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub target_speed_mps: Option<f64>,
+    /// Accepted statuses of named models, in place of `status` for them
+    /// (a model name the suite does not know is reported as a violation).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub models: BTreeMap<String, Vec<String>>,
 }
 
 fn default_status() -> Vec<String> {
@@ -61,6 +70,7 @@ impl Default for Expected {
             status: default_status(),
             rear_peak_slip_min: None,
             target_speed_mps: None,
+            models: BTreeMap::new(),
         }
     }
 }
@@ -86,17 +96,23 @@ impl OutcomeCheck {
 impl Expected {
     /// Check every field; `at` is the table's path (`expected`).
     pub(crate) fn check(&self, at: &str, k: &Checker<'_>) -> Result<(), ManoeuvreError> {
-        let field = format!("{at}.status");
-        if self.status.is_empty() {
-            return Err(k.fail(&field, "[]", "must list at least one status"));
-        }
-        for (i, s) in self.status.iter().enumerate() {
-            if !OUTCOME_STATUSES.contains(&s.as_str()) {
-                return Err(k.fail(
-                    &format!("{field}[{i}]"),
-                    format!("\"{s}\""),
-                    format!("must be one of {}", OUTCOME_STATUSES.join(", ")),
-                ));
+        let lists = std::iter::once((format!("{at}.status"), &self.status)).chain(
+            self.models
+                .iter()
+                .map(|(m, l)| (format!("{at}.models.{m}"), l)),
+        );
+        for (field, list) in lists {
+            if list.is_empty() {
+                return Err(k.fail(&field, "[]", "must list at least one status"));
+            }
+            for (i, s) in list.iter().enumerate() {
+                if !OUTCOME_STATUSES.contains(&s.as_str()) {
+                    return Err(k.fail(
+                        &format!("{field}[{i}]"),
+                        format!("\"{s}\""),
+                        format!("must be one of {}", OUTCOME_STATUSES.join(", ")),
+                    ));
+                }
             }
         }
         if let Some(v) = self.rear_peak_slip_min {
@@ -116,10 +132,31 @@ impl Expected {
         Ok(())
     }
 
-    /// Compare a run's `status` and its rear peak |λ| (`None` without
-    /// samples) with this declaration.
-    pub fn judge(&self, status: &str, rear_peak_slip: Option<f64>) -> OutcomeCheck {
-        let mut violations = Vec::new();
+    /// The accepted statuses of `model`: its own list, else `status`.
+    pub fn statuses_of(&self, model: &str) -> &[String] {
+        self.models.get(model).unwrap_or(&self.status)
+    }
+
+    /// Compare the run of `model` (one of `known_models`), its `status` and
+    /// its rear peak |λ| (`None` without samples) with this declaration.
+    pub fn judge(
+        &self,
+        model: &str,
+        known_models: &[&str],
+        status: &str,
+        rear_peak_slip: Option<f64>,
+    ) -> OutcomeCheck {
+        let mut violations: Vec<String> = self
+            .models
+            .keys()
+            .filter(|m| !known_models.contains(&m.as_str()))
+            .map(|m| {
+                format!(
+                    "expected.models names `{m}`, not a model of the suite ({})",
+                    known_models.join(", ")
+                )
+            })
+            .collect();
         if let Some(min) = self.rear_peak_slip_min {
             match rear_peak_slip {
                 Some(p) if p >= min => {}
@@ -134,9 +171,10 @@ impl Expected {
                 )),
             }
         }
+        let accepted = self.statuses_of(model);
         OutcomeCheck {
-            expected_status: self.status.clone(),
-            status_as_expected: self.status.iter().any(|s| s == status),
+            expected_status: accepted.to_vec(),
+            status_as_expected: accepted.iter().any(|s| s == status),
             violations,
         }
     }
@@ -147,23 +185,34 @@ mod tests {
     use super::*;
 
     /// Reference: the declaration's own rule (status among the accepted,
-    /// every bound held). Bug caught: a bound compared the wrong way, a
-    /// missing sample counted as a pass, the default not `["ok"]`.
+    /// a model's own list in place of the common one, every bound held).
+    /// Bug caught: a bound compared the wrong way, a missing sample counted
+    /// as a pass, the default not `["ok"]`, a per-model list ignored or a
+    /// misspelt model name silently falling back to the common list.
     #[test]
     fn judge_compares_status_and_bound() {
+        let known = ["symbolic", "multibody"];
         let e = Expected::default();
-        assert!(e.judge("ok", None).as_expected());
-        assert!(!e.judge("tire_lost", Some(1.0)).as_expected());
+        assert!(e.judge("multibody", &known, "ok", None).as_expected());
+        assert!(!e.judge("multibody", &known, "tire_lost", Some(1.0)).as_expected());
         let e = Expected {
             status: vec!["tire_lost".into(), "capsized".into()],
             rear_peak_slip_min: Some(0.15),
             target_speed_mps: None,
+            models: BTreeMap::from([("symbolic".to_string(), vec!["ok".to_string()])]),
         };
-        assert!(e.judge("capsized", Some(0.15)).as_expected());
-        let low = e.judge("tire_lost", Some(0.149));
+        let j = |m: &str, s: &str, p: Option<f64>| e.judge(m, &known, s, p);
+        assert!(j("multibody", "capsized", Some(0.15)).as_expected());
+        let low = j("multibody", "tire_lost", Some(0.149));
         assert!(low.status_as_expected && !low.as_expected(), "{low:?}");
         assert!(low.violations[0].contains("0.149"), "{low:?}");
-        assert!(!e.judge("tire_lost", None).as_expected());
-        assert!(!e.judge("ok", Some(0.9)).as_expected());
+        assert!(!j("multibody", "tire_lost", None).as_expected());
+        assert!(!j("multibody", "ok", Some(0.9)).as_expected());
+        // The model's own list replaces the common one.
+        assert!(j("symbolic", "ok", Some(0.2)).as_expected());
+        assert!(!j("symbolic", "tire_lost", Some(0.2)).as_expected());
+        // A model name the suite does not know is a violation, not ignored.
+        let typo = e.judge("multibody", &["multibody"], "capsized", Some(0.2));
+        assert!(!typo.as_expected() && typo.violations[0].contains("`symbolic`"));
     }
 }

@@ -10,7 +10,7 @@ use crate::analysis::comparison::{self, Comparison, ComparisonError, ErrorPoint}
 use crate::analysis::metrics::{
     PAPER_FIG7_LOADS_N, acceleration_window, at_time, exact_slip, metrics,
 };
-use crate::analysis::slip_metrics::slip_metrics;
+use crate::analysis::slip_metrics::{PeakCoefficients, slip_metrics};
 use crate::analysis::steady_family;
 use crate::analysis::steady_turn::PAPER;
 use crate::run::RunResult;
@@ -21,7 +21,7 @@ use crate::suite::summary::{
     CaseComparison, CaseErrors, CaseSummary, JobRun, ManoeuvreSummary, PaperRow, SteadyFamily,
     display_path,
 };
-use crate::suite::table::{ACCEL_IN_TURN, COMPARISONS, STEADY_TURN};
+use crate::suite::table::{ACCEL_IN_TURN, COMPARISONS, MODELS, STEADY_TURN};
 
 impl Suite {
     /// The family table at the operating point of the suite's
@@ -52,7 +52,12 @@ impl Suite {
         errors: &mut Vec<CaseErrors>,
     ) -> ManoeuvreSummary {
         let mine: Vec<&JobRun> = runs.iter().filter(|r| r.job.entry == i).collect();
-        let cases = mine.iter().map(|r| case_summary(r)).collect();
+        let tires = &self.vehicle.tires;
+        let peaks = [
+            PeakCoefficients::of(&tires.rear),
+            PeakCoefficients::of(&tires.front),
+        ];
+        let cases = mine.iter().map(|r| case_summary(r, peaks)).collect();
         let mut comparisons = Vec::new();
         let run_of = |case: &str, model: &str| {
             mine.iter()
@@ -129,7 +134,7 @@ impl Suite {
 }
 
 /// The summary of one run.
-fn case_summary(r: &JobRun) -> CaseSummary {
+fn case_summary(r: &JobRun, peaks: [PeakCoefficients; 2]) -> CaseSummary {
     let m = &r.job.manoeuvre;
     let metrics = metrics(&r.result, &r.balances);
     let rear_peak = metrics.as_ref().map(|x| x.peak_rear_slip.lambda);
@@ -141,8 +146,10 @@ fn case_summary(r: &JobRun) -> CaseSummary {
         failure_time_s: r.result.failure_time_s,
         failure_message: r.result.failure.as_ref().map(|f| f.message.clone()),
         samples: r.result.samples.len(),
-        slip: slip_metrics(m, &r.result.samples),
-        outcome: m.expected_or_default().judge(&r.result.status, rear_peak),
+        slip: slip_metrics(m, &r.result.samples, peaks),
+        outcome: m
+            .expected_or_default()
+            .judge(&r.job.model, MODELS, &r.result.status, rear_peak),
         metrics,
         warnings: r.result.warnings.clone(),
     }
