@@ -10,6 +10,7 @@ pub mod metrics;
 pub mod modal_report;
 pub mod multibody_locus;
 pub mod root_locus;
+pub mod slip_comparison;
 pub mod slip_metrics;
 pub mod steady_family;
 pub mod steady_turn;

@@ -15,6 +15,14 @@ use crate::scenario::manoeuvre::Manoeuvre;
 /// Friction use above which a tire is called near its limit [-]: the
 /// issue's 0.9 of the friction ellipse's peak.
 pub const FRICTION_USE_HIGH: f64 = 0.9;
+/// Half-width of a traction control's target band, relative to its
+/// target: a wheel is within its band while −λ*_brake (1 + this) ≤ λ ≤
+/// λ* (1 + this) [-]. A PI holds the slip at λ* with no steady error, so
+/// a band with no width would count a wheel sitting on its target as past
+/// it; 0.2 of the default λ* = 0.1 is the 0.02 acceptance band of the
+/// fixture tests (`compare/tests/traction_control.rs`), which the
+/// controller's ripple at the 1 kHz tick stays inside.
+pub const SLIP_BAND_REL: f64 = 0.2;
 /// Least μ Z for which a friction use is defined [N]: a tire off the
 /// ground (or on a friction-free road) transmits nothing and counts 0.
 pub const MIN_GRIP_N: f64 = 1.0;
@@ -24,8 +32,9 @@ pub const MIN_GRIP_N: f64 = 1.0;
 pub struct WheelSlipMetrics {
     /// Largest |λ| [-].
     pub peak_abs_lambda: f64,
-    /// Time with λ > λ* or λ < −λ*_brake, the traction control's targets
-    /// [s]; null when the manoeuvre has no traction control.
+    /// Time outside the traction control's target band, λ > λ* (1 + b) or
+    /// λ < −λ*_brake (1 + b) with b = [`SLIP_BAND_REL`] [s]; null when the
+    /// manoeuvre has no traction control.
     pub time_above_target_s: Option<f64>,
     /// Largest friction use, the ellipse norm of [`friction_use`] [-].
     pub friction_use_peak: f64,
@@ -127,7 +136,7 @@ pub fn integral(t: &[f64], v: &[f64]) -> f64 {
 /// A tire's peak force coefficients, Dx/Zo and Dy/Zo: its friction
 /// ellipse's half-axes per unit load on a road of μ = 1 [-]. Both tire
 /// laws hold (X, Y) inside μ (Z/Zo)(Dx, Dy) (`vehicle::friction_ellipse`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PeakCoefficients {
     /// Dx / Zo [-].
     pub x: f64,
@@ -181,7 +190,8 @@ fn wheel(
     let used: Vec<f64> = w.iter().map(|w| friction_use(w, peak)).collect();
     let time_above_target_s = targets.map(|(drive, brake)| {
         let neg: Vec<f64> = lambda.iter().map(|l| -l).collect();
-        time_above(t, &lambda, drive) + time_above(t, &neg, brake)
+        let k = 1.0 + SLIP_BAND_REL;
+        time_above(t, &lambda, drive * k) + time_above(t, &neg, brake * k)
     });
     WheelSlipMetrics {
         peak_abs_lambda: lambda.iter().map(|l| l.abs()).fold(0.0, f64::max),

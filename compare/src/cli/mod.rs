@@ -42,11 +42,13 @@ pub(crate) const EXIT_INTERRUPTED: i32 = 130;
 
 /// The exit codes, as printed by `awd --help` (2 is clap's usage error).
 pub(crate) const EXIT_CODES_HELP: &str = "Exit codes:
-  0  every run ended with status ok
+  0  every run ended as declared: status ok, or for compare and reproduce
+     one of its manoeuvre's [expected] statuses with its bounds held
   1  bad input: a vehicle or manoeuvre file, a value, an output directory
   2  usage: unknown subcommand or flag, a value that does not parse
   3  a run ended in a failure status (capsized, diverged, step_failure,
-     tire_lost, chatter, over_budget, ...), a trim or a linearization failed, or the
+     tire_lost, chatter, over_budget, ...) its manoeuvre does not declare, or
+     broke a declared bound; a trim or a linearization failed, or the
      regression check failed; the outputs are still written
   130 interrupted (SIGINT/SIGTERM); the partial output is removed
 

@@ -6,6 +6,7 @@
 pub mod family_report;
 pub mod figures;
 pub mod layout;
+pub mod low_grip;
 pub mod markdown;
 pub mod mcap_log;
 pub mod output;

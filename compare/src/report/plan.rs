@@ -5,10 +5,11 @@ use symbolic::balance::BalanceDetail;
 
 use crate::analysis::awd::{self, SweepAnalysis};
 use crate::report::figures::paper::{self as figs, Overview, RollSteer};
+use crate::report::figures::low_grip::{LowGripRun, low_grip_figure};
 use crate::report::figures::{Figure, Series};
 use crate::report::layout::FIGURES_DIR;
 use crate::run::Sample;
-use crate::suite::summary::{JobRun, SuiteRun, SuiteSummary};
+use crate::suite::summary::{JobRun, ManoeuvreSummary, SuiteRun, SuiteSummary};
 use crate::suite::table::{
     ACCEL_IN_TURN, AWD_VS_RWD, MAJOR_STEER, MINOR_STEER, SINGLE_CASE, STEADY_TURN, SYMBOLIC,
 };
@@ -76,6 +77,26 @@ fn series_of(
         .collect()
 }
 
+/// The slip figure of a low-grip scenario ([`LOW_GRIP_FIGURE_SUFFIX`]).
+fn low_grip_plan(m: &ManoeuvreSummary, rs: &[&JobRun], models: &[String]) -> PlannedFigure {
+    let runs: Vec<LowGripRun<'_>> = rs
+        .iter()
+        .map(|r| LowGripRun {
+            label: run_label(r),
+            color: models.iter().position(|x| *x == r.job.model).unwrap_or(0),
+            samples: &r.result.samples,
+        })
+        .collect();
+    PlannedFigure {
+        stem: format!("{}{LOW_GRIP_FIGURE_SUFFIX}", m.name),
+        figure: low_grip_figure(&m.name, &runs, m.tire_peaks),
+        shows: vec![m.name.clone()],
+    }
+}
+
+/// File-stem suffix of a low-grip scenario's slip figure.
+pub const LOW_GRIP_FIGURE_SUFFIX: &str = "_slip";
+
 /// Every figure of the suite.
 pub(crate) fn figure_plan(run: &SuiteRun) -> Vec<PlannedFigure> {
     let models = &run.summary.models;
@@ -113,6 +134,9 @@ pub(crate) fn figure_plan(run: &SuiteRun) -> Vec<PlannedFigure> {
             fz_front_n: series_of(&rs, models, "", |s| Some(s.observation.front.fz)),
             paths,
         };
+        if crate::report::low_grip::is_low_grip(m) {
+            plan.push(low_grip_plan(m, &rs, models));
+        }
         plan.push(PlannedFigure {
             stem: format!("{}_overview", m.name),
             figure: figs::overview_figure(&format!("{} — every signal, every run", m.name), &o),

@@ -10,6 +10,7 @@ use crate::analysis::comparison::{self, Comparison, ComparisonError, ErrorPoint}
 use crate::analysis::metrics::{
     PAPER_FIG7_LOADS_N, acceleration_window, at_time, exact_slip, metrics,
 };
+use crate::analysis::slip_comparison::slip_errors;
 use crate::analysis::slip_metrics::{PeakCoefficients, slip_metrics};
 use crate::analysis::steady_family;
 use crate::analysis::steady_turn::PAPER;
@@ -91,6 +92,7 @@ impl Suite {
                 comparisons.push(CaseComparison {
                     case: case.clone(),
                     result,
+                    slip: slip_errors(&reference.result.samples, &cand.result.samples),
                 });
             }
         }
@@ -129,6 +131,7 @@ impl Suite {
             comparisons,
             sweeps,
             figures: Vec::new(),
+            tire_peaks: peaks,
         }
     }
 }

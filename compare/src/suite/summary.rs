@@ -14,7 +14,8 @@ use crate::analysis::family_modes::ModelModes;
 use crate::analysis::metrics::RunMetrics;
 use crate::analysis::multibody_locus::ModelLocus;
 use crate::analysis::root_locus::RootLocusPoint;
-use crate::analysis::slip_metrics::SlipMetrics;
+use crate::analysis::slip_comparison::SlipErrors;
+use crate::analysis::slip_metrics::{PeakCoefficients, SlipMetrics};
 use crate::analysis::steady_family::FamilyRow;
 use crate::run::RunResult;
 use crate::scenario::expected::OutcomeCheck;
@@ -65,6 +66,10 @@ pub struct CaseComparison {
     pub case: String,
     /// The metrics, or why the runs could not be compared.
     pub result: Result<Comparison, String>,
+    /// Speed and slip errors over the common span (the slip regime's
+    /// comparison); null when the span holds no sample.
+    #[serde(default)]
+    pub slip: Option<SlipErrors>,
 }
 
 /// One of the paper's numbers next to ours.
@@ -105,6 +110,14 @@ pub struct ManoeuvreSummary {
     pub paper: Vec<PaperRow>,
     /// Figures showing this manoeuvre, relative to the output directory.
     pub figures: Vec<String>,
+    /// The tires' (rear, front) peak coefficients Dx/Zo, Dy/Zo of the
+    /// friction use (`analysis::slip_metrics`) [-].
+    #[serde(default = "unit_peaks")]
+    pub tire_peaks: [PeakCoefficients; 2],
+}
+
+fn unit_peaks() -> [PeakCoefficients; 2] {
+    [PeakCoefficients::UNIT; 2]
 }
 
 /// The whole suite's numbers, as written to `summary.json` (deterministic:

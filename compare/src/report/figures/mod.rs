@@ -7,6 +7,7 @@
 //! font shipped by the `dejavu` crate (no system font), so the same data
 //! always give the same bytes.
 
+pub mod low_grip;
 pub mod paper;
 
 use std::path::{Path, PathBuf};
