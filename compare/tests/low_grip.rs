@@ -69,7 +69,10 @@ fn every_low_grip_file_is_in_the_paper_suite_and_declares_its_outcome() {
     let suite = SuiteConfig::paper(&repo_root());
     for f in LOW_GRIP_FILES {
         let path = dir.join(f);
-        assert!(suite.manoeuvre_files.contains(&path), "{f} not in the suite");
+        assert!(
+            suite.manoeuvre_files.contains(&path),
+            "{f} not in the suite"
+        );
         let m = Manoeuvre::from_file(&path).unwrap();
         assert_eq!(format!("{}.toml", m.name), *f);
         assert!(m.expected.is_some(), "{f} declares no outcome");
@@ -221,7 +224,12 @@ fn expected_field_errors_name_file_field_value_rule() {
         (
             "status = [\"tire_lost\"]",
             "status = [\"spun\"]",
-            vec!["bad.toml", "`expected.status[0]`", "\"spun\"", "must be one of ok,"],
+            vec![
+                "bad.toml",
+                "`expected.status[0]`",
+                "\"spun\"",
+                "must be one of ok,",
+            ],
         ),
         (
             "status = [\"tire_lost\"]",

@@ -242,8 +242,7 @@ pub fn slip_metrics(
                         Some((curvature(o, o.yaw_rate)? - curvature(o, y.target.value(o.t))?).abs())
                     })
                     .fold(0.0, f64::max),
-                final_target_curvature_1pm: curvature(&last, y.target.value(last.t))
-                    .unwrap_or(0.0),
+                final_target_curvature_1pm: curvature(&last, y.target.value(last.t)).unwrap_or(0.0),
             }
         }
     };

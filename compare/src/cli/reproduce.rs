@@ -83,25 +83,22 @@ pub(crate) fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
         .manoeuvres
         .iter()
         .flat_map(|m| {
-            m.cases
-                .iter()
-                .filter(|c| !c.as_expected())
-                .map(move |c| {
-                    format!(
-                        "{} {} ({} at {} s; expected {}{})",
-                        m.name,
-                        c.model,
-                        c.status,
-                        c.failure_time_s
-                            .map_or_else(|| "-".to_string(), vehicle::fmt_value),
-                        c.outcome.expected_status.join(" or "),
-                        c.outcome
-                            .violations
-                            .iter()
-                            .map(|v| format!("; {v}"))
-                            .collect::<String>()
-                    )
-                })
+            m.cases.iter().filter(|c| !c.as_expected()).map(move |c| {
+                format!(
+                    "{} {} ({} at {} s; expected {}{})",
+                    m.name,
+                    c.model,
+                    c.status,
+                    c.failure_time_s
+                        .map_or_else(|| "-".to_string(), vehicle::fmt_value),
+                    c.outcome.expected_status.join(" or "),
+                    c.outcome
+                        .violations
+                        .iter()
+                        .map(|v| format!("; {v}"))
+                        .collect::<String>()
+                )
+            })
         })
         .collect();
     for w in report::suite_warnings(&suite.summary) {

@@ -8,9 +8,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::analysis::slip_comparison::SlipErrors;
-use crate::analysis::slip_metrics::{
-    FRICTION_USE_HIGH, PathDeviation, SLIP_BAND_REL, SlipMetrics,
-};
+use crate::analysis::slip_metrics::{FRICTION_USE_HIGH, PathDeviation, SLIP_BAND_REL, SlipMetrics};
 use crate::report::plan::LOW_GRIP_FIGURE_SUFFIX;
 use crate::suite::summary::{CaseSummary, ManoeuvreSummary, SuiteSummary};
 use crate::suite::table::{COMPARISONS, LOW_GRIP_DIR};
@@ -173,15 +171,27 @@ fn errors_table(o: &mut String, low: &[&ManoeuvreSummary], grip: &[&ManoeuvreSum
             let _ = writeln!(
                 o,
                 "| {cand} vs {refm} | {regime} | {} | {} | {} | {} | {} | {} |",
-                f(worst(ms, cand, refm, |x, _| Some(x.roll.rms.to_degrees())), 3),
-                f(worst(ms, cand, refm, |x, _| Some(x.steer.rms.to_degrees())), 4),
+                f(
+                    worst(ms, cand, refm, |x, _| Some(x.roll.rms.to_degrees())),
+                    3
+                ),
+                f(
+                    worst(ms, cand, refm, |x, _| Some(x.steer.rms.to_degrees())),
+                    4
+                ),
                 f(
                     worst(ms, cand, refm, |x, _| Some(x.trajectory.max_distance_m)),
                     2
                 ),
                 f(worst(ms, cand, refm, |_, s| s.map(|s| s.speed_mps.rms)), 3),
-                f(worst(ms, cand, refm, |_, s| s.map(|s| s.rear_lambda.rms)), 4),
-                f(worst(ms, cand, refm, |_, s| s.map(|s| s.front_lambda.rms)), 4),
+                f(
+                    worst(ms, cand, refm, |_, s| s.map(|s| s.rear_lambda.rms)),
+                    4
+                ),
+                f(
+                    worst(ms, cand, refm, |_, s| s.map(|s| s.front_lambda.rms)),
+                    4
+                ),
             );
         }
     }
@@ -250,7 +260,10 @@ pub fn low_grip_markdown(s: &SuiteSummary) -> String {
     );
     let _ = writeln!(o, "### Outcomes and slip metrics\n");
     outcome_table(&mut o, &low);
-    let _ = writeln!(o, "\n### Model against model, slip regime beside grip regime\n");
+    let _ = writeln!(
+        o,
+        "\n### Model against model, slip regime beside grip regime\n"
+    );
     errors_table(&mut o, &low, &grip);
     let slip_fig = format!("{LOW_GRIP_FIGURE_SUFFIX}.svg");
     let figs: Vec<&String> = low

@@ -4,8 +4,8 @@
 use symbolic::balance::BalanceDetail;
 
 use crate::analysis::awd::{self, SweepAnalysis};
-use crate::report::figures::paper::{self as figs, Overview, RollSteer};
 use crate::report::figures::low_grip::{LowGripRun, low_grip_figure};
+use crate::report::figures::paper::{self as figs, Overview, RollSteer};
 use crate::report::figures::{Figure, Series};
 use crate::report::layout::FIGURES_DIR;
 use crate::run::Sample;

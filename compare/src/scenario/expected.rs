@@ -123,11 +123,7 @@ impl Expected {
             )?;
         }
         if let Some(v) = self.target_speed_mps {
-            k.within(
-                &format!("{at}.target_speed_mps"),
-                v,
-                &ranges::SPEED_TARGET,
-            )?;
+            k.within(&format!("{at}.target_speed_mps"), v, &ranges::SPEED_TARGET)?;
         }
         Ok(())
     }
@@ -194,7 +190,10 @@ mod tests {
         let known = ["symbolic", "multibody"];
         let e = Expected::default();
         assert!(e.judge("multibody", &known, "ok", None).as_expected());
-        assert!(!e.judge("multibody", &known, "tire_lost", Some(1.0)).as_expected());
+        assert!(
+            !e.judge("multibody", &known, "tire_lost", Some(1.0))
+                .as_expected()
+        );
         let e = Expected {
             status: vec!["tire_lost".into(), "capsized".into()],
             rear_peak_slip_min: Some(0.15),

@@ -11,8 +11,8 @@ pub use crate::analysis::steady_family::toroidal_options;
 use crate::scenario::manoeuvre::{Manoeuvre, ManoeuvreError};
 use crate::scenario::sweep::{self, SweepManoeuvre};
 use crate::suite::table::{
-    DEFAULT_VEHICLE, LOW_GRIP_DIR, LOW_GRIP_FILES, MANOEUVRE_DIR, MODELS, ROOT_LOCUS_SPEEDS_MPS, SINGLE_CASE, SUITE_FILES,
-    SYMBOLIC, SYMBOLIC_TOROIDAL,
+    DEFAULT_VEHICLE, LOW_GRIP_DIR, LOW_GRIP_FILES, MANOEUVRE_DIR, MODELS, ROOT_LOCUS_SPEEDS_MPS,
+    SINGLE_CASE, SUITE_FILES, SYMBOLIC, SYMBOLIC_TOROIDAL,
 };
 
 /// A manoeuvre file of the suite: one manoeuvre, or a drive-split sweep.

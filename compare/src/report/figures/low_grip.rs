@@ -79,7 +79,9 @@ pub fn low_grip_figure(
         3,
         2,
         vec![
-            panel("rear slip λr", "λr [-]", runs, |s| s.observation.rear.lambda),
+            panel("rear slip λr", "λr [-]", runs, |s| {
+                s.observation.rear.lambda
+            }),
             panel("front slip λf", "λf [-]", runs, |s| {
                 s.observation.front.lambda
             }),
