@@ -2,7 +2,9 @@
 //! `fixtures/golden/` under the per-metric tolerances of `compare::regress`
 //! (what `awd regress` prints for a CI log), and every run of every model
 //! completes (issue 7: no model is excused; a capsize or a lost tire in any
-//! run fails here by name, whatever the golden files say).
+//! run fails here by name, whatever the golden files say), unless its
+//! manoeuvre declares that outcome (`[expected]`: the low-grip scenarios of
+//! issue 17, whose uncontrolled runs spin out by design).
 
 use std::path::Path;
 
@@ -21,7 +23,7 @@ fn the_paper_suite_matches_the_golden_results() {
         .flat_map(|m| {
             m.cases
                 .iter()
-                .filter(|c| c.status != compare::run::STATUS_OK)
+                .filter(|c| !c.as_expected())
                 .map(move |c| format!("{}/{}/{}: {}", m.name, c.case, c.model, c.status))
         })
         .collect();

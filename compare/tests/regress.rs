@@ -30,8 +30,8 @@ fn blessed(name: &str) -> Scratch {
     let written = regress::bless(&paper_run().summary, dir.path()).unwrap();
     assert_eq!(
         written.len(),
-        suite::SUITE_FILES.len() + 1,
-        "one per manoeuvre + root locus"
+        suite::SUITE_FILES.len() + suite::LOW_GRIP_FILES.len() + 1,
+        "one per manoeuvre (the paper's and the low-grip ones) + root locus"
     );
     dir
 }
@@ -40,12 +40,14 @@ fn blessed(name: &str) -> Scratch {
 fn the_paper_suite_completes_every_run() {
     let s = &paper_run().summary;
     assert_eq!(s.models, suite::MODELS);
-    // Every model completes every run (issue 7): no model is excused.
+    // Every model completes every run (issue 7): no model is excused. The
+    // low-grip scenarios (issue 17) declare their spin-outs (`[expected]`);
+    // every other manoeuvre declares nothing, so its runs must end `ok`.
     let failed: Vec<String> = s
         .manoeuvres
         .iter()
         .flat_map(|m| m.cases.iter().map(move |c| (m, c)))
-        .filter(|(_, c)| c.status != "ok")
+        .filter(|(_, c)| !c.as_expected())
         .map(|(m, c)| format!("{}/{}/{}: {}", m.name, c.case, c.model, c.status))
         .collect();
     assert!(failed.is_empty(), "{failed:?}");
@@ -358,6 +360,9 @@ fn the_outputs_are_written_with_report_and_figures() {
         "Handling ratio: moving drive to the front wheel",
         "## Root locus",
         "multibody_equivalent",
+        "## Low grip",
+        "Every run ended as declared.",
+        "### Model against model, slip regime beside grip regime",
     ] {
         assert!(md.contains(needle), "report lacks {needle:?}");
     }
