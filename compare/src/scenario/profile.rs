@@ -411,4 +411,43 @@ mod tests {
         assert_eq!(s.value(0.0), 1.5);
         assert_eq!(s.value(1.5), 3.5);
     }
+
+    /// Reference: each kind's definition (the value is constant after the
+    /// ramp's t1, the pulse's t0 + width, the step, the table's last time;
+    /// a sum after its latest term). Bug caught: a ramp's start taken for
+    /// its end, a sum's earliest term, an endless sine given an end.
+    #[test]
+    fn last_change_of_each_kind() {
+        let ramp = Profile::Ramp {
+            t0_s: 1.0,
+            t1_s: 5.0,
+            from: 0.0,
+            to: 1.0,
+        };
+        assert_eq!(ramp.last_change_s(), Some(5.0));
+        assert_eq!(Profile::Constant { value: 2.0 }.last_change_s(), Some(0.0));
+        let pulse = Profile::Pulse {
+            t0_s: 2.0,
+            width_s: 0.5,
+            amplitude: 1.0,
+            base: 0.0,
+        };
+        assert_eq!(pulse.last_change_s(), Some(2.5));
+        let sum = Profile::Sum {
+            terms: vec![ramp.clone(), pulse],
+        };
+        assert_eq!(sum.last_change_s(), Some(5.0));
+        let sine = Profile::Sine {
+            amplitude: 1.0,
+            frequency_hz: 1.0,
+            phase_rad: 0.0,
+            offset: 0.0,
+            t0_s: 0.0,
+            t1_s: None,
+        };
+        let endless = Profile::Sum {
+            terms: vec![ramp, sine],
+        };
+        assert_eq!(endless.last_change_s(), None);
+    }
 }
