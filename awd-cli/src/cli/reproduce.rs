@@ -14,7 +14,6 @@ use compare::analysis::steady_turn::{self, REPORT_FILE, RUN_DIR};
 use compare::report;
 use compare::report::output::{self, SUMMARY_FILE};
 use compare::report::staging::Staging;
-use compare::run;
 use compare::suite::SuiteConfig;
 
 use super::compare::{run_suite, suite_outcome};
@@ -84,19 +83,22 @@ pub(crate) fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
         .manoeuvres
         .iter()
         .flat_map(|m| {
-            m.cases
-                .iter()
-                .filter(|c| c.status != run::STATUS_OK)
-                .map(move |c| {
-                    format!(
-                        "{} {} ({} at {} s)",
-                        m.name,
-                        c.model,
-                        c.status,
-                        c.failure_time_s
-                            .map_or_else(|| "?".to_string(), vehicle::fmt_value)
-                    )
-                })
+            m.cases.iter().filter(|c| !c.as_expected()).map(move |c| {
+                format!(
+                    "{} {} ({} at {} s; expected {}{})",
+                    m.name,
+                    c.model,
+                    c.status,
+                    c.failure_time_s
+                        .map_or_else(|| "-".to_string(), vehicle::fmt_value),
+                    c.outcome.expected_status.join(" or "),
+                    c.outcome
+                        .violations
+                        .iter()
+                        .map(|v| format!("; {v}"))
+                        .collect::<String>()
+                )
+            })
         })
         .collect();
     for w in report::suite_warnings(&suite.summary) {
@@ -104,7 +106,7 @@ pub(crate) fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
     }
     if !failed.is_empty() {
         eprintln!(
-            "runs that did not complete (see the report): {}",
+            "runs that did not end as their manoeuvre declares (see the report): {}",
             failed.join(", ")
         );
     }

@@ -12,7 +12,8 @@ pub use crate::catalogue::toroidal_options;
 use crate::scenario::manoeuvre::{Manoeuvre, ManoeuvreError};
 use crate::scenario::sweep::{self, SweepManoeuvre};
 use crate::suite::table::{
-    DEFAULT_VEHICLE, MANOEUVRE_DIR, MODELS, ROOT_LOCUS_SPEEDS_MPS, SINGLE_CASE, SUITE_FILES,
+    DEFAULT_VEHICLE, LOW_GRIP_DIR, LOW_GRIP_FILES, MANOEUVRE_DIR, MODELS, ROOT_LOCUS_SPEEDS_MPS,
+    SINGLE_CASE, SUITE_FILES,
 };
 
 /// A manoeuvre file of the suite: one manoeuvre, or a drive-split sweep.
@@ -103,7 +104,8 @@ pub fn root_locus_speeds() -> Vec<f64> {
 }
 
 impl SuiteConfig {
-    /// The paper suite: every file of [`SUITE_FILES`], every model of
+    /// The paper suite: every file of [`SUITE_FILES`], then the low-grip
+    /// scenarios of [`LOW_GRIP_FILES`], every model of
     /// [`MODELS`], the root locus; paths under `repo_root`.
     pub fn paper(repo_root: &Path) -> Self {
         Self {
@@ -111,6 +113,11 @@ impl SuiteConfig {
             manoeuvre_files: SUITE_FILES
                 .iter()
                 .map(|f| repo_root.join(MANOEUVRE_DIR).join(f))
+                .chain(
+                    LOW_GRIP_FILES
+                        .iter()
+                        .map(|f| repo_root.join(MANOEUVRE_DIR).join(LOW_GRIP_DIR).join(f)),
+                )
                 .collect(),
             models: MODELS.iter().map(|m| m.to_string()).collect(),
             symbolic_options: workbench_symbolic_options(),

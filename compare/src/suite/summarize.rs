@@ -10,6 +10,8 @@ use crate::analysis::comparison::{self, Comparison, ComparisonError, ErrorPoint}
 use crate::analysis::metrics::{
     PAPER_FIG7_LOADS_N, acceleration_window, at_time, exact_slip, metrics,
 };
+use crate::analysis::slip_comparison::slip_errors;
+use crate::analysis::slip_metrics::{PeakCoefficients, slip_metrics};
 use crate::analysis::steady_family;
 use crate::analysis::steady_turn::PAPER;
 use crate::run::RunResult;
@@ -20,7 +22,7 @@ use crate::suite::summary::{
     CaseComparison, CaseErrors, CaseSummary, JobRun, ManoeuvreSummary, PaperRow, SteadyFamily,
     display_path,
 };
-use crate::suite::table::{ACCEL_IN_TURN, COMPARISONS, STEADY_TURN};
+use crate::suite::table::{ACCEL_IN_TURN, COMPARISONS, MODELS, STEADY_TURN};
 
 impl Suite {
     /// The family table at the operating point of the suite's
@@ -51,7 +53,12 @@ impl Suite {
         errors: &mut Vec<CaseErrors>,
     ) -> ManoeuvreSummary {
         let mine: Vec<&JobRun> = runs.iter().filter(|r| r.job.entry == i).collect();
-        let cases = mine.iter().map(|r| case_summary(r)).collect();
+        let tires = &self.vehicle.tires;
+        let peaks = [
+            PeakCoefficients::of(&tires.rear),
+            PeakCoefficients::of(&tires.front),
+        ];
+        let cases = mine.iter().map(|r| case_summary(r, peaks)).collect();
         let mut comparisons = Vec::new();
         let run_of = |case: &str, model: &str| {
             mine.iter()
@@ -85,6 +92,7 @@ impl Suite {
                 comparisons.push(CaseComparison {
                     case: case.clone(),
                     result,
+                    slip: slip_errors(&reference.result.samples, &cand.result.samples),
                 });
             }
         }
@@ -123,12 +131,16 @@ impl Suite {
             comparisons,
             sweeps,
             figures: Vec::new(),
+            tire_peaks: peaks,
         }
     }
 }
 
 /// The summary of one run.
-fn case_summary(r: &JobRun) -> CaseSummary {
+fn case_summary(r: &JobRun, peaks: [PeakCoefficients; 2]) -> CaseSummary {
+    let m = &r.job.manoeuvre;
+    let metrics = metrics(&r.result, &r.balances);
+    let rear_peak = metrics.as_ref().map(|x| x.peak_rear_slip.lambda);
     CaseSummary {
         case: r.job.case.clone(),
         model: r.job.model.clone(),
@@ -137,7 +149,11 @@ fn case_summary(r: &JobRun) -> CaseSummary {
         failure_time_s: r.result.failure_time_s,
         failure_message: r.result.failure.as_ref().map(|f| f.message.clone()),
         samples: r.result.samples.len(),
-        metrics: metrics(&r.result, &r.balances),
+        slip: slip_metrics(m, &r.result.samples, peaks),
+        outcome: m
+            .expected_or_default()
+            .judge(&r.job.model, MODELS, &r.result.status, rear_peak),
+        metrics,
         warnings: r.result.warnings.clone(),
     }
 }
