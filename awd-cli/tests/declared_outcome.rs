@@ -63,4 +63,3 @@ fn the_exit_code_follows_the_declared_outcome() {
     assert_eq!(case["outcome"]["expected_status"][0], "ok");
     assert_eq!(case["outcome"]["status_as_expected"], false);
 }
-

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use crate::analysis::slip_comparison::SlipErrors;
 use crate::analysis::slip_metrics::{FRICTION_USE_HIGH, PathDeviation, SLIP_BAND_REL, SlipMetrics};
-use crate::report::plan::LOW_GRIP_FIGURE_SUFFIX;
+use crate::report::figures::low_grip::LOW_GRIP_FIGURE_SUFFIX;
 use crate::suite::summary::{CaseSummary, ManoeuvreSummary, SuiteSummary};
 use crate::suite::table::{COMPARISONS, LOW_GRIP_DIR};
 

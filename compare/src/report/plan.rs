@@ -4,7 +4,7 @@
 use symbolic::balance::BalanceDetail;
 
 use crate::analysis::awd::{self, SweepAnalysis};
-use crate::report::figures::low_grip::{LowGripRun, low_grip_figure};
+use crate::report::figures::low_grip::{LOW_GRIP_FIGURE_SUFFIX, LowGripRun, low_grip_figure};
 use crate::report::figures::paper::{self as figs, Overview, RollSteer};
 use crate::report::figures::{Figure, Series};
 use crate::report::layout::FIGURES_DIR;
@@ -93,9 +93,6 @@ fn low_grip_plan(m: &ManoeuvreSummary, rs: &[&JobRun], models: &[String]) -> Pla
         shows: vec![m.name.clone()],
     }
 }
-
-/// File-stem suffix of a low-grip scenario's slip figure.
-pub const LOW_GRIP_FIGURE_SUFFIX: &str = "_slip";
 
 /// Every figure of the suite.
 pub(crate) fn figure_plan(run: &SuiteRun) -> Vec<PlannedFigure> {

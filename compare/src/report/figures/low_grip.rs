@@ -7,6 +7,9 @@ use crate::report::figures::paper::{path_series, time_series};
 use crate::report::figures::{Figure, Panel, Series};
 use crate::run::Sample;
 
+/// File-stem suffix of a low-grip scenario's slip figure.
+pub const LOW_GRIP_FIGURE_SUFFIX: &str = "_slip";
+
 /// One run to draw: its label, colour index and samples.
 pub struct LowGripRun<'a> {
     /// Legend text (the model).
