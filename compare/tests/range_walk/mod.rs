@@ -1,0 +1,253 @@
+//! What the range walks share (issue 24, item 3): the documented range
+//! table expanded to concrete field paths of a fixture, the edge values of
+//! a range, TOML edits, and the classification of every command's end as
+//! `ok`, a named refusal or a named failure, checked for NaN.
+#![allow(dead_code)]
+
+pub mod commands;
+
+use std::collections::BTreeMap;
+
+use toml::{Table, Value};
+use vehicle::Range;
+
+/// Relative distance of "just inside" and "just outside" from a bound [-]:
+/// 0.1 % of the bound, or of the range's width at a zero bound.
+pub const EDGE_STEP: f64 = 1e-3;
+
+/// The names a `*` of the range table stands for.
+pub const WILDCARDS: &[&str] = &[
+    "rear",
+    "front",
+    "rider",
+    "swingarm",
+    "fork",
+    "longitudinal",
+    "lateral",
+];
+
+/// Inertia products: optional in the files (0 when absent).
+pub const PRODUCTS: &[&str] = &["xy", "xz", "yz"];
+
+/// Every concrete name a range-table pattern stands for (`*` over
+/// [`WILDCARDS`], `{a,b}` over its members), unfiltered.
+pub fn expand(pattern: &str) -> Vec<String> {
+    if let Some(open) = pattern.find('{') {
+        let close = open + pattern[open..].find('}').expect("closed brace");
+        return pattern[open + 1..close]
+            .split(',')
+            .flat_map(|alt| {
+                expand(&format!(
+                    "{}{alt}{}",
+                    &pattern[..open],
+                    &pattern[close + 1..]
+                ))
+            })
+            .collect();
+    }
+    if let Some(star) = pattern.find('*') {
+        return WILDCARDS
+            .iter()
+            .flat_map(|w| expand(&format!("{}{w}{}", &pattern[..star], &pattern[star + 1..])))
+            .collect();
+    }
+    vec![pattern.to_string()]
+}
+
+/// The value at dotted `path` of `doc`, if any.
+pub fn get<'a>(doc: &'a Table, path: &str) -> Option<&'a Value> {
+    let mut parts = path.split('.');
+    let mut v = doc.get(parts.next()?)?;
+    for p in parts {
+        v = v.as_table()?.get(p)?;
+    }
+    Some(v)
+}
+
+/// `doc` with the leaf at dotted `path` set to `x` (its table must exist).
+pub fn set(doc: &Table, path: &str, x: f64) -> Table {
+    let mut d = doc.clone();
+    let (parent, leaf) = path.rsplit_once('.').map_or(("", path), |(p, l)| (p, l));
+    let mut t = &mut d;
+    if !parent.is_empty() {
+        for p in parent.split('.') {
+            t = t
+                .get_mut(p)
+                .and_then(Value::as_table_mut)
+                .expect("parent table exists");
+        }
+    }
+    t.insert(leaf.to_string(), Value::Float(x));
+    d
+}
+
+/// The concrete fields of `ranges` that `doc` holds (or, for an inertia
+/// product, whose tensor it holds), each with its range; and the rows that
+/// stand for none of them.
+pub fn concrete_fields(
+    doc: &Table,
+    ranges: &[(&'static str, Range)],
+) -> (Vec<(String, Range)>, Vec<&'static str>) {
+    let mut fields = Vec::new();
+    let mut empty_rows = Vec::new();
+    for (pattern, range) in ranges {
+        let before = fields.len();
+        for name in expand(pattern) {
+            let (parent, leaf) = name.rsplit_once('.').unwrap_or(("", &name));
+            let held = get(doc, &name).is_some_and(|v| v.is_float() || v.is_integer());
+            let product = PRODUCTS.contains(&leaf) && get(doc, parent).is_some_and(Value::is_table);
+            if held || product {
+                fields.push((name, *range));
+            }
+        }
+        if fields.len() == before {
+            empty_rows.push(*pattern);
+        }
+    }
+    (fields, empty_rows)
+}
+
+/// Every numeric leaf of `doc` as a dotted path.
+pub fn numeric_leaves(doc: &Table) -> Vec<String> {
+    fn walk(t: &Table, prefix: &str, out: &mut Vec<String>) {
+        for (k, v) in t {
+            let name = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                Value::Table(t) => walk(t, &name, out),
+                Value::Float(_) | Value::Integer(_) => out.push(name),
+                _ => {}
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(doc, "", &mut out);
+    out
+}
+
+/// How far "just inside" or "just outside" lies from `bound` in a range of
+/// `width` [unit of the field].
+fn step(bound: f64, width: f64) -> f64 {
+    EDGE_STEP
+        * if bound == 0.0 {
+            EDGE_STEP * width
+        } else {
+            bound.abs()
+        }
+}
+
+/// The accepted edges of `r`: min, just inside min, just inside max, max.
+pub fn inside(r: &Range) -> [(&'static str, f64); 4] {
+    let w = r.max - r.min;
+    [
+        ("min", r.min),
+        ("min+", r.min + step(r.min, w)),
+        ("max-", r.max - step(r.max, w)),
+        ("max", r.max),
+    ]
+}
+
+/// The refused edges of `r`: just below min, just above max.
+pub fn outside(r: &Range) -> [(&'static str, f64); 2] {
+    let w = r.max - r.min;
+    [
+        ("min-", r.min - step(r.min, w)),
+        ("max+", r.max + step(r.max, w)),
+    ]
+}
+
+/// Whether `message` names a field: a backticked name of letters, digits,
+/// dots, underscores or indices (`wheels.rear.spin_inertia`,
+/// `road.friction[0].scale`).
+pub fn names_a_field(message: &str) -> bool {
+    message.split('`').skip(1).step_by(2).any(|name| {
+        !name.is_empty()
+            && name.chars().next().is_some_and(|c| c.is_ascii_lowercase())
+            && name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || "._[]".contains(c))
+    })
+}
+
+/// Failure messages that say only that something failed, not what: a
+/// failure must carry its reason (issue 24, item 2).
+pub const REASONLESS: &[&str] = &["the plant's observation is not finite"];
+
+/// How one command on one input ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum End {
+    /// Ran to the end, every output finite.
+    Ok,
+    /// Refused before running, with the message.
+    Refused(String),
+    /// Ran and failed with a status word and its message.
+    Failed(String, String),
+}
+
+impl End {
+    /// A short word for the tally: `ok`, `refused`, or the status.
+    pub fn word(&self) -> String {
+        match self {
+            End::Ok => "ok".into(),
+            End::Refused(_) => "refused".into(),
+            End::Failed(s, _) => s.clone(),
+        }
+    }
+
+    /// Why this end breaks the contract, if it does: a refusal that names
+    /// no field, a failure without a status or a reason.
+    pub fn fault(&self) -> Option<String> {
+        match self {
+            End::Ok => None,
+            End::Refused(m) if !names_a_field(m) => Some(format!("refusal names no field: {m}")),
+            End::Refused(_) => None,
+            End::Failed(s, m) if s.is_empty() || m.is_empty() => {
+                Some(format!("failure without status or message: `{s}` {m}"))
+            }
+            End::Failed(s, m) if REASONLESS.iter().any(|r| m.contains(r)) => {
+                Some(format!("failure `{s}` without a reason: {m}"))
+            }
+            End::Failed(..) => None,
+        }
+    }
+}
+
+/// Ends counted by command and end word, for the printed tally.
+#[derive(Default)]
+pub struct Tally(pub BTreeMap<(String, String), usize>);
+
+impl Tally {
+    /// Count `end` of `command`.
+    pub fn add(&mut self, command: &str, end: &End) {
+        *self.0.entry((command.to_string(), end.word())).or_default() += 1;
+    }
+
+    /// Print the tally, one line per command.
+    pub fn print(&self, what: &str) {
+        let mut by_command: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+        for ((c, w), n) in &self.0 {
+            by_command.entry(c).or_default().push(format!("{w} {n}"));
+        }
+        for (c, ends) in by_command {
+            println!("{what} {c}: {}", ends.join(", "));
+        }
+    }
+}
+
+/// Whether every number of a serializable output is finite (serde_json
+/// writes NaN and inf as null).
+pub fn all_finite(x: &impl serde::Serialize) -> bool {
+    fn finite(v: &serde_json::Value) -> bool {
+        match v {
+            serde_json::Value::Null => false,
+            serde_json::Value::Number(n) => n.as_f64().is_some_and(f64::is_finite),
+            serde_json::Value::Array(a) => a.iter().all(finite),
+            serde_json::Value::Object(o) => o.values().all(finite),
+            _ => true,
+        }
+    }
+    serde_json::to_value(x).is_ok_and(|v| finite(&v))
+}
