@@ -117,19 +117,22 @@ fn every_vehicle_range_edge_ends_ok_refused_by_name_or_failed_by_name() {
         .into_iter()
         .filter(|l| !walked.contains(&l.as_str()))
         .collect();
-    assert!(unwalked.is_empty(), "fields with no range row: {unwalked:?}");
+    assert!(
+        unwalked.is_empty(),
+        "fields with no range row: {unwalked:?}"
+    );
     let m = Manoeuvre::from_toml_str(MANOEUVRE, Path::new("range_walk.toml")).unwrap();
 
     let mut cases = Vec::new();
     for (field, range) in &fields {
         for (edge, x) in inside(range) {
-            cases.push((field.clone(), edge, x, true));
+            cases.push((field.clone(), edge, x, true, *range));
         }
         for (edge, x) in outside(range) {
-            cases.push((field.clone(), edge, x, false));
+            cases.push((field.clone(), edge, x, false, *range));
         }
     }
-    let results = parallel_map(&cases, |_, (field, _, x, accepted)| {
+    let results = parallel_map(&cases, |_, (field, _, x, accepted, _)| {
         let text = toml::to_string(&edited(&doc, field, *x)).unwrap();
         match Vehicle::from_toml_str(&text, Path::new("walk.toml")) {
             Err(e) => vec![("load".to_string(), End::Refused(e.to_string()))],
@@ -143,15 +146,21 @@ fn every_vehicle_range_edge_ends_ok_refused_by_name_or_failed_by_name() {
 
     let mut tally = Tally::default();
     let mut faults = Vec::new();
-    for ((field, edge, x, accepted), ends) in cases.iter().zip(&results) {
+    for ((field, edge, x, accepted, range), ends) in cases.iter().zip(&results) {
+        let exact = [*x, range.min, range.max];
         for (command, end) in ends {
             tally.add(command, end);
             let case = format!("{field} = {x} ({edge}) {command}");
             if *accepted && *end != End::Ok {
                 println!("  {case}: {end:?}");
             }
-            if let Some(f) = end.fault() {
+            if let Some(f) = end.fault(&exact) {
                 faults.push(format!("{case}: {f}"));
+            }
+            if let End::Refused(msg) = end
+                && !range_walk::shows_value_exactly(msg, field, *x)
+            {
+                faults.push(format!("{case}: the value is not shown as parsed: {msg}"));
             }
             match end {
                 End::Refused(msg) if !accepted && !msg.contains(&format!("`{field}`")) => {

@@ -74,7 +74,7 @@ pub enum Failure {
     },
     /// A tire force alternated in sign every step: numerical chatter of a
     /// tire too stiff for the step (see `multibody::chatter`).
-    #[error("the {wheel} tire's {force} chattered at t = {t_s} s (sign alternating every step)")]
+    #[error("the {wheel} tire's {force} chattered at t = {t_s_} s (sign alternating every step)", t_s_ = vehicle::fmt_value(*.t_s))]
     Chatter {
         /// Time of the failing step [s].
         t_s: f64,

@@ -33,6 +33,17 @@ impl<'a> Checker<'a> {
             rule: rule.to_string(),
         }
     }
+    /// [`Checker::fail`] for a value computed from the field (a
+    /// determinant, a sum of moments), not the user's: shown with
+    /// [`fmt_value`]'s six significant digits.
+    pub(crate) fn fail_derived(&self, field: &str, value: f64, rule: &str) -> VehicleError {
+        VehicleError::Invalid {
+            file: self.file.to_path_buf(),
+            field: format!("{}{field}", self.prefix),
+            value: fmt_value(value),
+            rule: rule.to_string(),
+        }
+    }
     pub(crate) fn finite(&self, field: &str, v: f64) -> Result<(), VehicleError> {
         if v.is_finite() {
             Ok(())
@@ -65,13 +76,13 @@ impl<'a> Checker<'a> {
             - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
             + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
         if !(m[0][0] > 0.0 && minor2 > 0.0 && det > 0.0) {
-            return Err(self.fail(field, det, "inertia tensor must be positive definite (leading minors > 0; value is the determinant)"));
+            return Err(self.fail_derived(field, det, "inertia tensor must be positive definite (leading minors > 0; value is the determinant)"));
         }
         let p = i.principal_moments();
         let scale = p[2];
         if p[0] + p[1] < p[2] * (1.0 - INERTIA_SLACK) || p[0] + p[1] - p[2] < -INERTIA_SLACK * scale
         {
-            return Err(self.fail(field, p[0] + p[1] - p[2], "principal moments must satisfy the triangle inequality I1 + I2 >= I3 (value is I1 + I2 - I3)"));
+            return Err(self.fail_derived(field, p[0] + p[1] - p[2], "principal moments must satisfy the triangle inequality I1 + I2 >= I3 (value is I1 + I2 - I3)"));
         }
         Ok(())
     }

@@ -41,7 +41,7 @@ pub enum MultibodyPlantError {
     /// The manoeuvre starts in a way the multibody set-up cannot reproduce.
     #[error(
         "manoeuvre field `initial.{field}` = {value_}: the multibody model starts straight and upright only",
-        value_ = vehicle::fmt_value(*.value)
+        value_ = vehicle::fmt_exact(*.value)
     )]
     Initial {
         /// The field of `[initial]`.

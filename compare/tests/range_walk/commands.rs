@@ -48,7 +48,10 @@ pub fn trim(v: &Vehicle, options: Options) -> End {
             if super::all_finite(&report) {
                 End::Ok
             } else {
-                End::Failed("non_finite".into(), "an ok trim with a non-finite number".into())
+                End::Failed(
+                    "non_finite".into(),
+                    "an ok trim with a non-finite number".into(),
+                )
             }
         }
         Err(e @ symbolic::trim::TrimError::Invalid { .. }) => End::Refused(e.to_string()),
@@ -101,12 +104,9 @@ pub fn simulate(v: &Vehicle, m: &Manoeuvre, model: &str) -> End {
             "non_finite".into(),
             format!("a `{}` run recorded a non-finite number", run.result.status),
         ),
-        Ok(run) if run.result.status == "not_started" => End::Refused(
-            run.result
-                .failure
-                .map(|f| f.message)
-                .unwrap_or_default(),
-        ),
+        Ok(run) if run.result.status == "not_started" => {
+            End::Refused(run.result.failure.map(|f| f.message).unwrap_or_default())
+        }
         Ok(run) => match run.result.failure {
             None => End::Ok,
             Some(f) => End::Failed(f.status, f.message),

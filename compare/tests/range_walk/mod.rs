@@ -172,6 +172,51 @@ pub fn names_a_field(message: &str) -> bool {
     })
 }
 
+/// Most significant digits a computed number in a message may show [-]
+/// (`vehicle::fmt_value`); a user's value is shown exactly instead.
+pub const MESSAGE_DIGITS: usize = 6;
+
+/// The numbers of `message` with more than [`MESSAGE_DIGITS`] significant
+/// digits, except those in `exact` (the user's value and the bounds, which
+/// are printed exactly as parsed, `vehicle::fmt_exact`).
+pub fn long_numbers(message: &str, exact: &[f64]) -> Vec<String> {
+    let allowed: Vec<String> = exact.iter().map(|x| vehicle::fmt_exact(*x)).collect();
+    message
+        .split(|c: char| !(c.is_ascii_digit() || ".eE+-".contains(c)))
+        .map(|t| t.trim_end_matches('.').trim_start_matches('+'))
+        .filter(|t| t.parse::<f64>().is_ok())
+        .filter(|t| {
+            let mantissa = t
+                .trim_start_matches('-')
+                .split(['e', 'E'])
+                .next()
+                .unwrap_or("");
+            let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+            digits.trim_start_matches('0').trim_end_matches('0').len() > MESSAGE_DIGITS
+        })
+        .filter(|t| {
+            !allowed
+                .iter()
+                .any(|a| a == t.trim_start_matches('-') || a == t)
+        })
+        .map(String::from)
+        .collect()
+}
+
+/// Whether `message`, where it shows `` `field` = value``, shows the
+/// user's `x` exactly as parsed (`vehicle::fmt_exact`), not rounded to a
+/// number that could be the bound it breaks.
+pub fn shows_value_exactly(message: &str, field: &str, x: f64) -> bool {
+    let key = format!("`{field}` = ");
+    message.match_indices(&key).all(|(at, _)| {
+        let shown = message[at + key.len()..]
+            .split([':', ' ', ','])
+            .next()
+            .unwrap_or("");
+        shown == vehicle::fmt_exact(x)
+    })
+}
+
 /// Failure messages that say only that something failed, not what: a
 /// failure must carry its reason (issue 24, item 2).
 pub const REASONLESS: &[&str] = &["the plant's observation is not finite"];
@@ -198,8 +243,20 @@ impl End {
     }
 
     /// Why this end breaks the contract, if it does: a refusal that names
-    /// no field, a failure without a status or a reason.
-    pub fn fault(&self) -> Option<String> {
+    /// no field, a failure without a status or a reason, a number past six
+    /// significant digits that is not one of `exact` (the user's value and
+    /// the bounds, shown as parsed).
+    pub fn fault(&self, exact: &[f64]) -> Option<String> {
+        let message = match self {
+            End::Ok => "",
+            End::Refused(m) | End::Failed(_, m) => m,
+        };
+        let long = long_numbers(message, exact);
+        if !long.is_empty() {
+            return Some(format!(
+                "numbers past {MESSAGE_DIGITS} digits {long:?}: {message}"
+            ));
+        }
         match self {
             End::Ok => None,
             End::Refused(m) if !names_a_field(m) => Some(format!("refusal names no field: {m}")),
