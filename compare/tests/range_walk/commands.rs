@@ -22,12 +22,15 @@ pub const SPEED_MPS: f64 = 15.0;
 /// Yaw rate of the trims [rad/s]: the paper's 200 m turn at 15 m/s.
 pub const YAW_RATE_RADPS: f64 = 0.075;
 
+/// A named configuration of a model.
+pub type Named<T> = (&'static str, fn() -> T);
+
 /// The symbolic tire shapes, named as the commands' `--tire-shape`.
-pub const SHAPES: [(&str, fn() -> Options); 2] =
+pub const SHAPES: [Named<Options>; 2] =
     [("thin", Options::default), ("toroidal", Options::toroidal)];
 
 /// The multibody configurations, named as `linearize --model multibody`.
-pub const MULTIBODY_CONFIGS: [(&str, fn() -> multibody::Config); 2] = [
+pub const MULTIBODY_CONFIGS: [Named<multibody::Config>; 2] = [
     ("multibody_equivalent", multibody::Config::equivalent),
     ("multibody", multibody::Config::default),
 ];
