@@ -1,7 +1,8 @@
 //! The manoeuvre half of the range table walked edge by edge (issue 24,
 //! item 3): every row of `compare::scenario::ranges` (docs/input-ranges.md)
 //! on at least one concrete field of a short manoeuvre that uses it, set to
-//! its minimum, maximum and just inside each, simulated on every model;
+//! its minimum, maximum and just inside each, simulated on every model and
+//! compared (`awd compare`, whose per-model statuses must be `simulate`'s);
 //! set just outside, refused naming the field.
 //!
 //! Reference: the contract of issue 24 and the documented table. Each run
@@ -21,6 +22,7 @@ use compare::Manoeuvre;
 use compare::parallel::parallel_map;
 use compare::scenario::budget;
 use compare::scenario::ranges::manoeuvre_ranges;
+use compare::single_run;
 use range_walk::commands::{self, all_models};
 use range_walk::{End, Tally, get, inside, outside, set};
 use toml::Table;
@@ -325,7 +327,42 @@ fn exercise(v: &Vehicle, text: &str) -> Vec<(String, End)> {
             })
             .collect();
     }
-    commands::simulate_all(v, &m, &all_models())
+    let mut ends = commands::simulate_all(v, &m, &all_models());
+    ends.push(("compare".into(), compare_agrees(v, &m, &ends)));
+    ends
+}
+
+/// `awd compare` of `m` (every model in one suite, with the
+/// model-against-model errors): each model's status must be the one its
+/// own `simulate` ended with, and every comparison a number or a message.
+fn compare_agrees(v: &Vehicle, m: &Manoeuvre, simulated: &[(String, End)]) -> End {
+    let (cases, comparisons) = match single_run::compare_models(v, Path::new("walk.toml"), m) {
+        Err(e) => return End::Refused(e.to_string()),
+        Ok(x) => x,
+    };
+    for case in &cases {
+        let alone = simulated
+            .iter()
+            .find(|(c, _)| *c == format!("simulate {}", case.model))
+            .map(|(_, e)| e.word());
+        let word = if case.status == "not_started" {
+            "refused".to_string()
+        } else {
+            case.status.clone()
+        };
+        if alone.as_deref() != Some(word.as_str()) {
+            return End::Failed(
+                "disagrees".into(),
+                format!("{}: compare `{word}`, simulate {alone:?}", case.model),
+            );
+        }
+    }
+    match comparisons.iter().find_map(|c| c.result.as_ref().err()) {
+        Some(e) if e.is_empty() => {
+            End::Failed("disagrees".into(), "an empty comparison error".into())
+        }
+        _ => End::Ok,
+    }
 }
 
 #[test]
@@ -394,7 +431,7 @@ fn every_manoeuvre_range_edge_ends_ok_refused_by_name_or_failed_by_name() {
             {
                 faults.push(format!("{case}: the value is not shown as parsed: {msg}"));
             }
-            if matches!(end, End::Failed(s, _) if s == "non_finite") {
+            if matches!(end, End::Failed(s, _) if s == "non_finite" || s == "disagrees") {
                 faults.push(format!("{case}: {end:?}"));
             }
         }
