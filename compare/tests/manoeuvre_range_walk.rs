@@ -448,8 +448,8 @@ fn every_manoeuvre_range_edge_ends_ok_refused_by_name_or_failed_by_name() {
 
 /// Reference: the messages the walk found before their fixes (issue 24's
 /// six-figure rule; the user's value exactly as parsed). Bug caught: a
-/// checker that lets a raw float (`0.013000000000000005`) or a rounded
-/// user value (`-1.56923` for `-1.5692255304681018`) through.
+/// checker that lets a raw float (`0.013000000000000005`), a rounded
+/// user value (`-1.56923` for `-1.5692255304681018`) or "sliders's" through.
 #[test]
 fn the_walk_checks_flag_the_messages_it_found() {
     let chatter =
@@ -482,4 +482,16 @@ fn the_walk_checks_flag_the_messages_it_found() {
     assert!(!range_walk::names_a_field(
         "cannot split off the main frame: principal frame: mass or inertia is not finite"
     ));
+    let sliders = "diverged at t = 0.009 s: the fork sliders's speed 460.446 m/s is past the divergence limit 300 m/s";
+    assert!(
+        End::Failed("diverged".into(), sliders.into())
+            .fault(&[])
+            .is_some()
+    );
+    let fixed = "diverged at t = 0.009 s: the fork sliders' speed 460.446 m/s is past the divergence limit 300 m/s";
+    assert!(
+        End::Failed("diverged".into(), fixed.into())
+            .fault(&[])
+            .is_none()
+    );
 }

@@ -143,7 +143,7 @@ impl Machine {
             if let Some(what) = what {
                 return Err(Failure::Diverged {
                     t_s,
-                    what: format!("the {}'s {what}", self.rig.body_name(h)),
+                    what: format!("the {} {what}", possessive(self.rig.body_name(h))),
                 });
             }
         }
@@ -191,5 +191,14 @@ impl Machine {
         } else {
             n
         }
+    }
+}
+
+/// `name`'s possessive: "rear wheel's", "fork sliders'".
+fn possessive(name: &str) -> String {
+    if name.ends_with('s') {
+        format!("{name}'")
+    } else {
+        format!("{name}'s")
     }
 }

@@ -251,6 +251,9 @@ impl End {
             End::Ok => "",
             End::Refused(m) | End::Failed(_, m) => m,
         };
+        if message.contains("s's ") {
+            return Some(format!("a plural's possessive misspelt: {message}"));
+        }
         let long = long_numbers(message, exact);
         if !long.is_empty() {
             return Some(format!(
