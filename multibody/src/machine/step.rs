@@ -121,7 +121,7 @@ impl Machine {
             if let Some(what) = what {
                 return Err(Failure::Diverged {
                     t_s,
-                    what: format!("the {}'s {what}", self.desc.rig.body_name(h)),
+                    what: format!("the {} {what}", possessive(self.desc.rig.body_name(h))),
                 });
             }
         }
@@ -171,5 +171,14 @@ impl Machine {
         } else {
             n
         }
+    }
+}
+
+/// `name`'s possessive: "rear wheel's", "fork sliders'".
+fn possessive(name: &str) -> String {
+    if name.ends_with('s') {
+        format!("{name}'")
+    } else {
+        format!("{name}'s")
     }
 }
