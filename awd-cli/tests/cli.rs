@@ -460,8 +460,9 @@ fn reproduce_writes_the_suite_and_the_steady_turn_verification() {
     let s = Scratch::new("cli-reproduce");
     let out = s.path().join("out");
     let o = awd(&["reproduce", "--out", path_str(&out)]);
-    // 3: some multibody runs of the suite capsize (reported, outputs written).
-    assert!(matches!(o.status.code(), Some(0 | 3)), "{}", stderr(&o));
+    // 0: every run of the suite ends as its manoeuvre declares (the paper's
+    // `ok`, the low-grip scenarios' own outcomes); 3 would be one that did not.
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("traction power"));
     // The suite's report and summary at the top, every model's runs listed.
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
