@@ -160,6 +160,26 @@ kp = 1.0
 ki = 10.0
 "#;
 
+/// The declared outcome of a low-grip run (it changes what the run is
+/// judged against, not the run): traction control's base with an `[expected]`.
+const EXPECTED: &str = r#"
+name = "walk_expected"
+description = "declared outcome"
+duration_s = 0.2
+output_rate_hz = 100.0
+control_rate_hz = 1000.0
+[initial]
+speed_mps = 10.0
+[inputs]
+tau_drive = { kind = "ramp", t0_s = 0.0, t1_s = 0.1, from = 0.0, to = 600.0 }
+[road]
+friction = [{ x_min = -inf, x_max = inf, y_min = -inf, y_max = inf, scale = 0.3 }]
+[expected]
+status = ["ok", "tire_lost"]
+rear_peak_slip_min = 0.15
+target_speed_mps = 15.0
+"#;
+
 /// What a walked value fixes beside itself (a consistency rule of the
 /// file), so that the edge itself runs.
 type Couple = fn(Table, f64) -> Table;
@@ -203,6 +223,18 @@ fn walks() -> Vec<(&'static str, &'static str, &'static str, Couple)> {
             alone,
         ),
         ("front_split", OPEN, "front_split", alone),
+        (
+            "expected.rear_peak_slip_min",
+            EXPECTED,
+            "expected.rear_peak_slip_min",
+            alone,
+        ),
+        (
+            "expected.target_speed_mps",
+            EXPECTED,
+            "expected.target_speed_mps",
+            alone,
+        ),
         ("inputs.* values", TORQUES, "inputs.tau_steer.value", alone),
         ("inputs.* values", TORQUES, "inputs.tau_rear.value", alone),
         ("inputs.* values", TORQUES, "inputs.tau_front.value", alone),
