@@ -60,41 +60,19 @@ pub(crate) fn cmd_linearize(a: &LinearizeArgs) -> Result<Outcome> {
     let id = multibody_alias(a.model.0, a.equivalent, a.torus_equivalent)?;
     let id = tire_shape_alias(id, a.tire_shape.map(Into::into))?;
     let vehicle = load_vehicle(&a.vehicle)?;
-    let (Some(options), None) = (
-        id.symbolic_options(Options::default()),
-        id.multibody_config(),
-    ) else {
+    let Some(options) = id.symbolic_options(Options::default()) else {
         return linearize_multibody(a, id, &vehicle);
     };
     let model = Model::new(&vehicle, options);
-    let mut speeds = Vec::with_capacity(a.speeds.len());
-    let mut outcome = Outcome::Ok;
-    for &v in &a.speeds {
+    report_speeds(a, id, Vec::new(), |v| {
         // The requested speed, exactly (the trim reproduces it to round-off).
-        match linearize::straight(&model, v) {
-            Ok(l) => speeds.push(SpeedModes {
+        linearize::straight(&model, v)
+            .map(|l| SpeedModes {
                 speed_mps: v,
                 ..SpeedModes::from(&l)
-            }),
-            Err(e) => {
-                let error = format!("straight running at {v} m/s: {e}");
-                eprintln!("error: {error}");
-                outcome = Outcome::RunFailed;
-                speeds.push(SpeedModes::failed(v, error));
-            }
-        }
-    }
-    let report = ModalReport {
-        model: id.name().to_string(),
-        speeds,
-        warnings: Vec::new(),
-    };
-    if a.json {
-        print_json(&report, true)?;
-    } else {
-        print!("{}", report.table());
-    }
-    Ok(outcome)
+            })
+            .map_err(|e| format!("straight running at {v} m/s: {e}"))
+    })
 }
 
 /// `awd linearize` of a multibody model: the rapier machine's own modes.
@@ -111,13 +89,27 @@ pub(crate) fn linearize_multibody(
     for w in &warnings {
         eprintln!("warning: {w}");
     }
+    report_speeds(a, id, warnings, |v| {
+        multibody::modes::straight(vehicle, &config, v)
+            .map(|l| SpeedModes::from(&l))
+            .map_err(|e| format!("multibody straight running at {v} m/s: {e}"))
+    })
+}
+
+/// Linearize at every requested speed with `at`, print the report (JSON or
+/// a table); a speed that fails is reported and makes the outcome a failure.
+fn report_speeds(
+    a: &LinearizeArgs,
+    id: ModelId,
+    warnings: Vec<String>,
+    at: impl Fn(f64) -> std::result::Result<SpeedModes, String>,
+) -> Result<Outcome> {
     let mut speeds = Vec::with_capacity(a.speeds.len());
     let mut outcome = Outcome::Ok;
     for &v in &a.speeds {
-        match multibody::modes::straight(vehicle, &config, v) {
-            Ok(l) => speeds.push(SpeedModes::from(&l)),
-            Err(e) => {
-                let error = format!("multibody straight running at {v} m/s: {e}");
+        match at(v) {
+            Ok(m) => speeds.push(m),
+            Err(error) => {
                 eprintln!("error: {error}");
                 outcome = Outcome::RunFailed;
                 speeds.push(SpeedModes::failed(v, error));

@@ -86,13 +86,13 @@ pub(crate) fn resolve_model(
     a: &SimulateArgs,
     mut manoeuvre: Manoeuvre,
 ) -> Result<(ModelId, Manoeuvre)> {
-    let mut id = multibody_alias(a.model.0, a.equivalent, false)?;
-    let shape = a.tire_shape.map(Into::into);
-    id = tire_shape_alias(id, shape)?;
-    if id == ModelId::Symbolic || shape.is_some() {
-        id = tire_shape_alias(id, manoeuvre.tire_shape.filter(|_| shape.is_none()))?;
-        manoeuvre.tire_shape = None;
+    let id = multibody_alias(a.model.0, a.equivalent, false)?;
+    let flag = a.tire_shape.map(Into::into);
+    if flag.is_none() && id != ModelId::Symbolic {
+        return Ok((id, manoeuvre));
     }
+    let id = tire_shape_alias(id, flag.or(manoeuvre.tire_shape))?;
+    manoeuvre.tire_shape = None;
     Ok((id, manoeuvre))
 }
 

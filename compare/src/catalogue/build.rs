@@ -5,7 +5,7 @@ use symbolic::sim::SimConfig;
 use symbolic::{Model, Options, TireShape};
 use vehicle::Vehicle;
 
-use crate::catalogue::model_id::{Engine, ModelId, toroidal_static_options};
+use crate::catalogue::model_id::{ModelId, toroidal_static_options};
 use crate::plant::Plant;
 use crate::plant::multibody_plant::{MultibodyPlant, MultibodyPlantError};
 use crate::plant::symbolic_plant::symbolic_plant_for;
@@ -64,15 +64,15 @@ pub fn with_plant<R>(
     manoeuvre: &Manoeuvre,
     f: impl FnOnce(&mut dyn Plant) -> R,
 ) -> Result<R, PlantBuildError> {
-    match id.engine(setup.thin) {
-        Engine::Symbolic(_) => {
+    match symbolic_options_for(id, setup.thin, manoeuvre) {
+        Some(options) => {
             refuse_for_symbolic(manoeuvre).map_err(PlantBuildError::Refused)?;
-            let options = symbolic_options_for(id, setup.thin, manoeuvre).unwrap_or(setup.thin);
             let model = Model::new(vehicle, options);
             let mut plant = symbolic_plant_for(&model, manoeuvre, setup.sim);
             Ok(f(&mut plant))
         }
-        Engine::Multibody(config) => {
+        None => {
+            let config = id.multibody_config().unwrap_or_default();
             let mut plant = MultibodyPlant::for_manoeuvre(vehicle, &config, manoeuvre)?;
             Ok(f(&mut plant))
         }
