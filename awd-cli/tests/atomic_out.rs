@@ -41,6 +41,10 @@ fn hidden(dir: &Path, prefix: &str) -> Vec<String> {
 }
 
 const SHORT: &str = "manoeuvres/minor_steer_torque.toml";
+/// Longest wait for a started run's staging directory [s]: a budget
+/// against a hang, far past what a loaded machine needs (it is not a
+/// timing check).
+const STAGING_WAIT_S: u64 = 300;
 
 /// Reference: the manifest's own definition (every file, size, SHA-256),
 /// recomputed here. Bug caught: a stale file from an earlier run kept beside
@@ -187,8 +191,8 @@ fn sigint_removes_the_staging_directory_and_keeps_the_old_output() {
     let started = Instant::now();
     while hidden(s.path(), ".out.awd-staging-").is_empty() {
         assert!(
-            started.elapsed() < Duration::from_secs(20),
-            "no staging dir"
+            started.elapsed() < Duration::from_secs(STAGING_WAIT_S),
+            "no staging dir after {STAGING_WAIT_S} s"
         );
         std::thread::sleep(Duration::from_millis(5));
     }

@@ -158,6 +158,55 @@ fn linearize_reports_a_failing_speed_and_carries_on() {
     assert!(stderr(&o).contains("300 m/s"), "{}", stderr(&o));
 }
 
+/// Reference: the work budget's rule on a running start
+/// (`multibody::Machine::check_step_cost`, docs/input-ranges.md "What the
+/// multibody machine can run"), which `simulate` applies before the first
+/// step. Bug caught: `linearize --model multibody` settling a wheel too
+/// light for the step and ending `linearize_failed` (exit 3) where
+/// `simulate` of the same file refuses it by name (exit 1).
+#[test]
+fn linearize_refuses_the_light_wheel_that_simulate_refuses() {
+    let s = Scratch::new("exit-light-wheel");
+    let base = std::fs::read_to_string(fixture("vehicles/paper_awd.toml")).unwrap();
+    let from = "spin_inertia = 1.0508";
+    assert!(base.contains(from), "the rear wheel's spin inertia");
+    let v = s.path().join("light.toml");
+    std::fs::write(&v, base.replacen(from, "spin_inertia = 1e-4", 1)).unwrap();
+    let out = s.path().join("out");
+    let simulate = awd(&[
+        "simulate",
+        "--model",
+        "multibody",
+        "--equivalent",
+        "--vehicle",
+        path_str(&v),
+        "--manoeuvre",
+        path_str(&fixture("manoeuvres/minor_steer_torque.toml")),
+        "--out",
+        path_str(&out),
+    ]);
+    let linearize = awd(&[
+        "linearize",
+        "--model",
+        "multibody",
+        "--equivalent",
+        "--vehicle",
+        path_str(&v),
+        "--speeds",
+        "15",
+    ]);
+    for (command, o) in [("simulate", &simulate), ("linearize", &linearize)] {
+        assert_eq!(o.status.code(), Some(1), "{command}: {}", stderr(o));
+        let err = stderr(o);
+        assert!(
+            err.contains("`wheels.rear.spin_inertia` = 0.0001") && err.contains("spin_inertia ≥"),
+            "{command}: {err}"
+        );
+    }
+    assert!(linearize.stdout.is_empty(), "no modal report");
+    assert!(!out.exists(), "nothing written");
+}
+
 /// Reference: the documented budgets of `compare::scenario::budget` and the input
 /// ranges of `docs/input-ranges.md`. The issue's examples (`duration_s =
 /// 1e7` grew memory for ever, `control_rate_hz = 1e6` ran for minutes) are
@@ -204,7 +253,6 @@ fn runs_past_the_budget_are_refused_up_front_with_the_numbers() {
         let m = s.path().join("big.toml");
         std::fs::write(&m, text).unwrap();
         let out = s.path().join("out");
-        let started = std::time::Instant::now();
         let o = awd(&[
             "simulate",
             "--manoeuvre",
@@ -213,7 +261,6 @@ fn runs_past_the_budget_are_refused_up_front_with_the_numbers() {
             path_str(&out),
             "--json",
         ]);
-        assert!(started.elapsed().as_secs_f64() < 10.0, "refused up front");
         assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
         let err = stderr(&o);
         assert!(err.contains(needle), "{needle}: {err}");

@@ -31,6 +31,8 @@ use vehicle::{Range, Vehicle};
 /// Longest manoeuvre the walk runs [s]; longer ones are loaded and checked
 /// against the run budgets only.
 const RUN_CAP_S: f64 = 1.0;
+/// The documented row of the road's friction scales.
+const FRICTION_ROW: &str = "road.friction[i].scale, road.mu_split.{left,right}";
 /// Length of the walk's runs [s].
 const RUN_S: f64 = 0.2;
 
@@ -125,6 +127,22 @@ kp = 200.0
 ki = 2000.0
 min_speed_mps = 1.0
 rear = { drive_slip_target = 0.1 }
+"#;
+
+/// A μ-split under the drive: the left half grippier than the right.
+const MU_SPLIT: &str = r#"
+name = "walk_mu_split"
+description = "a mu-split road under drive"
+duration_s = 0.2
+output_rate_hz = 100.0
+control_rate_hz = 1000.0
+front_split = 0.5
+[initial]
+speed_mps = 10.0
+[inputs]
+tau_drive = { kind = "ramp", t0_s = 0.0, t1_s = 0.1, from = 0.0, to = 600.0 }
+[road]
+mu_split = { y_m = 0.0, left = 1.0, right = 0.3 }
 "#;
 
 /// The load-proportional split.
@@ -223,6 +241,9 @@ fn walks() -> Vec<(&'static str, &'static str, &'static str, Couple)> {
             alone,
         ),
         ("front_split", OPEN, "front_split", alone),
+        (FRICTION_ROW, TRACTION, "road.friction[0].scale", alone),
+        (FRICTION_ROW, MU_SPLIT, "road.mu_split.left", alone),
+        (FRICTION_ROW, MU_SPLIT, "road.mu_split.right", alone),
         (
             "expected.rear_peak_slip_min",
             EXPECTED,

@@ -93,14 +93,24 @@ fn the_height_field_is_read_relative_to_the_manoeuvre_file() {
     );
 }
 
-/// Reference: the rules of the README's `[road]` section. Catches a bad
-/// friction scale, an empty patch or a broken grid accepted (a NaN or zero
-/// μ would silently remove a tire's grip).
+/// Reference: the rules of the README's `[road]` section and the friction
+/// scale's documented range (`vehicle::ranges::FRICTION_SCALE`, wet ice to
+/// half again the tire data's road). Catches a bad friction scale, an empty
+/// patch or a broken grid accepted (a NaN or zero μ would silently remove a
+/// tire's grip, a μ of 1e9 is no road).
 #[test]
 fn bad_roads_are_refused_naming_field_value_and_rule() {
     let (f, v, r) = invalid("[road]\nmu_split = { y_m = 0.0, left = 0.0, right = 1.0 }\n");
     assert_eq!((f.as_str(), v.as_str()), ("road.mu_split.left", "0"));
-    assert!(r.contains("positive"));
+    assert!(r.contains("must lie in [0.02, 1.5]"), "{r}");
+    let (f, v, r) = invalid("[road]\nmu_split = { y_m = 0.0, left = 0.3, right = 1.51 }\n");
+    assert_eq!((f.as_str(), v.as_str()), ("road.mu_split.right", "1.51"));
+    assert!(r.contains("must lie in [0.02, 1.5]"), "{r}");
+    let (f, v, r) = invalid(
+        "[road]\nfriction = [{ x_min = 0.0, x_max = 1.0, y_min = -1.0, y_max = 1.0, scale = 1e9 }]\n",
+    );
+    assert_eq!((f.as_str(), v.as_str()), ("road.friction[0].scale", "1e9"));
+    assert!(r.contains("must lie in [0.02, 1.5]"), "{r}");
     let (f, _, r) = invalid("[road]\nmu_split = { y_m = nan, left = 0.5, right = 1.0 }\n");
     assert_eq!(f, "road.mu_split.y_m");
     assert!(r.contains("finite"));

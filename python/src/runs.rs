@@ -131,6 +131,16 @@ pub fn linearize_json(
         }
         (id, _) => id,
     };
+    // What `simulate` refuses at a running start is refused here too.
+    if let Some(config) = &multibody_config {
+        for &s in &speeds {
+            multibody::modes::check_start(&vehicle.inner, config, s).map_err(|e| {
+                InputError::new_err(format!(
+                    "cannot build the multibody machine at {s} m/s: {e}"
+                ))
+            })?;
+        }
+    }
     let options = id.symbolic_options(Options::default()).unwrap_or_default();
     let v = vehicle.inner.clone();
     let name = id.name().to_string();

@@ -91,3 +91,13 @@ def test_linearize_bad_arguments(vehicle):
     with pytest.raises(awd.InputError, match="argument `model`"):
         awd.linearize(vehicle, [10.0], model="bicycle")
     assert awd.linearize(vehicle, 10.0)["speed_mps"].shape == (1,)
+
+
+def test_linearize_refuses_the_light_wheel_that_simulate_refuses(vehicle):
+    """Reference: the work budget's rule on a running start, which
+    `simulate` applies before the first step. Bug caught: the multibody
+    linearization settling a wheel too light for the 1 ms step and
+    reporting a failed speed instead of the named refusal."""
+    light = vehicle.replace({"wheels.rear.spin_inertia": 1e-4})
+    with pytest.raises(awd.InputError, match=r"`wheels.rear.spin_inertia` = 0.0001.*spin_inertia ≥"):
+        awd.linearize(light, [15.0], model="multibody_equivalent")

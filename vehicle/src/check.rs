@@ -1,60 +1,21 @@
-//! The one checking helper every section of the vehicle file uses
-//! ([`Checker`]): an error naming the file, the field, its value and the
-//! rule, and the rules shared across sections (ranges, inertia, tire law).
-
-use std::path::Path;
+//! The vehicle file's checker ([`Checker`]: the one [`FieldChecker`] of
+//! every input file, with [`VehicleError`]) and the rules shared across the
+//! file's sections (inertia, tire law).
 
 use crate::error::VehicleError;
+use crate::field::FieldChecker;
 use crate::inertia::Inertia;
-use crate::ranges::{self as r, Range, fmt_exact, fmt_value};
+use crate::ranges::{self as r, Range, fmt_value};
 use crate::spec::TireParams;
 
 /// Relative slack of the inertia inequalities (rounding of the user's data) [-].
 pub(crate) const INERTIA_SLACK: f64 = 1e-12;
 
-/// Builds the errors of one file's rules: file, field (under a prefix),
-/// value, rule. Shared by every section of the vehicle file.
-pub(crate) struct Checker<'a> {
-    file: &'a Path,
-    prefix: &'static str,
-}
+/// The vehicle file's field checker: [`FieldChecker`] with the errors as
+/// [`VehicleError`], and the rules shared across its sections below.
+pub(crate) type Checker<'a> = FieldChecker<'a, VehicleError>;
 
-impl<'a> Checker<'a> {
-    /// Rules of the fields of `file`, named under `prefix` (e.g. `multibody.`).
-    pub(crate) fn new(file: &'a Path, prefix: &'static str) -> Self {
-        Self { file, prefix }
-    }
-
-    pub(crate) fn fail(&self, field: &str, value: f64, rule: &str) -> VehicleError {
-        VehicleError::Invalid {
-            file: self.file.to_path_buf(),
-            field: format!("{}{field}", self.prefix),
-            value: fmt_exact(value),
-            rule: rule.to_string(),
-        }
-    }
-    /// [`Checker::fail`] for a value computed from the field (a
-    /// determinant, a sum of moments), not the user's: shown with
-    /// [`fmt_value`]'s six significant digits.
-    pub(crate) fn fail_derived(&self, field: &str, value: f64, rule: &str) -> VehicleError {
-        VehicleError::Invalid {
-            file: self.file.to_path_buf(),
-            field: format!("{}{field}", self.prefix),
-            value: fmt_value(value),
-            rule: rule.to_string(),
-        }
-    }
-    pub(crate) fn finite(&self, field: &str, v: f64) -> Result<(), VehicleError> {
-        if v.is_finite() {
-            Ok(())
-        } else {
-            Err(self.fail(field, v, "must be a finite number"))
-        }
-    }
-    /// The documented physical range of the field (see [`crate::ranges`]).
-    pub(crate) fn within(&self, field: &str, v: f64, range: &Range) -> Result<(), VehicleError> {
-        range.check(v).map_err(|rule| self.fail(field, v, &rule))
-    }
+impl Checker<'_> {
     /// An inertia tensor: diagonal entries in `diagonal`, products in
     /// `products`, positive definite, triangle inequality.
     pub(crate) fn inertia(

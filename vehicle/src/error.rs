@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use crate::field::InvalidField;
+
 /// Why a vehicle description was refused. Every variant names the file; a
 /// rule violation also names the field, its value and the rule it breaks.
 #[derive(Debug, thiserror::Error)]
@@ -25,6 +27,23 @@ pub enum VehicleError {
         value: String,
         rule: String,
     },
+}
+
+impl From<InvalidField> for VehicleError {
+    fn from(e: InvalidField) -> Self {
+        let InvalidField {
+            file,
+            field,
+            value,
+            rule,
+        } = e;
+        VehicleError::Invalid {
+            file,
+            field,
+            value,
+            rule,
+        }
+    }
 }
 
 /// Where a TOML error lies and the field it is about, for messages a user

@@ -11,6 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::ranges::FRICTION_SCALE;
 use crate::tire_params::TireParams;
 
 /// Friction scale of a road where no patch says otherwise: the vehicle's
@@ -117,16 +118,16 @@ impl FrictionMap {
         self.patches.is_empty()
     }
 
-    /// Check every patch: a positive finite scale, non-empty ranges
+    /// Check every patch: a scale in [`FRICTION_SCALE`], non-empty ranges
     /// (infinite bounds allowed: a half-plane; NaN refused). Fields are
     /// named `road.friction[i].…`.
     pub fn check(&self) -> Result<(), FrictionError> {
         for (i, p) in self.patches.iter().enumerate() {
-            if !(p.scale.is_finite() && p.scale > 0.0) {
+            if let Err(rule) = FRICTION_SCALE.check(p.scale) {
                 return Err(FrictionError {
                     field: format!("road.friction[{i}].scale"),
                     value: p.scale,
-                    rule: "must be positive".into(),
+                    rule,
                 });
             }
             for (lo, hi, axis) in [(p.x_min, p.x_max, "x"), (p.y_min, p.y_max, "y")] {

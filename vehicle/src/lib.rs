@@ -12,6 +12,7 @@
 mod axle;
 mod check;
 pub mod error;
+pub mod field;
 mod file;
 pub mod friction;
 pub mod friction_ellipse;
@@ -28,6 +29,7 @@ mod tire_params;
 mod validate;
 
 pub use error::VehicleError;
+pub use field::{FieldChecker, InvalidField};
 pub use friction::{FrictionMap, FrictionPatch};
 pub use inertia::Inertia;
 pub use ranges::{Range, fmt_exact, fmt_value};

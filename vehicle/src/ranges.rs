@@ -210,6 +210,16 @@ pub const CP_AHEAD: Range = Range::new(-2.0, 4.0, "m", "within a few lengths of 
 pub const CP_HEIGHT: Range = Range::new(0.0, 3.0, "m", "ground to above a standing rider");
 /// Front drive share ξ.
 pub const FRONT_SPLIT: Range = Range::new(0.0, 1.0, "-", "a share of the total torque");
+/// Road friction scale μ over the tire's own (dry) data, Pacejka's λμ
+/// (`friction::TireParams::on_friction`): peak road friction runs from
+/// ≈ 0.05–0.15 on ice to 0.9–1.2 on dry asphalt (slip-regime notes); the
+/// bounds leave wet ice below and a race surface above the data's own road.
+pub const FRICTION_SCALE: Range = Range::new(
+    0.02,
+    1.5,
+    "-",
+    "wet ice (≈ 0.02–0.05) to half again the tire data's own road",
+);
 
 /// Tire nominal load Zo.
 pub const NOMINAL_LOAD: Range = Range::new(50.0, 50_000.0, "N", "a bicycle wheel to a heavy axle");

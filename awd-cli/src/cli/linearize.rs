@@ -89,6 +89,11 @@ pub(crate) fn linearize_multibody(
     for w in &warnings {
         eprintln!("warning: {w}");
     }
+    // What `simulate` refuses at a running start is refused here too (exit 1).
+    for &v in &a.speeds {
+        multibody::modes::check_start(vehicle, &config, v)
+            .map_err(|e| anyhow::anyhow!("cannot build the multibody machine at {v} m/s: {e}"))?;
+    }
     report_speeds(a, id, warnings, |v| {
         multibody::modes::straight(vehicle, &config, v)
             .map(|l| SpeedModes::from(&l))

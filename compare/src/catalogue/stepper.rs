@@ -223,7 +223,7 @@ impl StepPlant {
 /// The three torques within the documented range, the interval a control
 /// period of the documented rates.
 fn check_step(inputs: &Inputs, dt: f64) -> Result<(), ManoeuvreError> {
-    let k = Checker::new(Path::new(STEP_SOURCE));
+    let k = Checker::new(Path::new(STEP_SOURCE), "");
     k.within("tau_rear", inputs.tau_rear, &ranges::TORQUE_NM)?;
     k.within("tau_front", inputs.tau_front, &ranges::TORQUE_NM)?;
     k.within("tau_steer", inputs.tau_steer, &ranges::TORQUE_NM)?;

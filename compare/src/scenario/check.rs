@@ -1,11 +1,11 @@
 //! The one place every loader of the scenario files checks its fields:
-//! [`ManoeuvreError`], the [`Checker`] that builds an error naming the file,
-//! the field, its value and the rule, and the TOML parse-error locator.
+//! [`ManoeuvreError`], its [`Checker`] (the vehicle crate's one
+//! [`FieldChecker`]: file, field, value, rule), and the TOML parse-error
+//! locator.
 
-use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
-use vehicle::{Range, fmt_exact};
+use vehicle::{FieldChecker, InvalidField};
 
 /// Why a manoeuvre file was refused. Every variant names the file; a rule
 /// violation also names the field path, its value and the rule.
@@ -55,53 +55,24 @@ fn field_prefix(field: Option<&str>) -> String {
     field.map_or_else(String::new, |f| format!("field `{f}`: "))
 }
 
-/// Validation helper: builds errors naming the file, field, value and rule.
-pub(crate) struct Checker<'a> {
-    file: &'a Path,
-}
+/// The scenario files' field checker: the one [`FieldChecker`] of every
+/// input file, with the errors as [`ManoeuvreError`].
+pub(crate) type Checker<'a> = FieldChecker<'a, ManoeuvreError>;
 
-impl<'a> Checker<'a> {
-    /// A checker naming `file` in its errors.
-    pub(crate) fn new(file: &'a Path) -> Self {
-        Checker { file }
-    }
-}
-
-impl Checker<'_> {
-    pub(crate) fn fail(
-        &self,
-        field: &str,
-        value: impl Display,
-        rule: impl Into<String>,
-    ) -> ManoeuvreError {
+impl From<InvalidField> for ManoeuvreError {
+    fn from(e: InvalidField) -> Self {
+        let InvalidField {
+            file,
+            field,
+            value,
+            rule,
+        } = e;
         ManoeuvreError::Invalid {
-            file: self.file.to_path_buf(),
-            field: field.to_string(),
-            value: value.to_string(),
-            rule: rule.into(),
+            file,
+            field,
+            value,
+            rule,
         }
-    }
-    pub(crate) fn finite(&self, field: &str, v: f64) -> Result<(), ManoeuvreError> {
-        if v.is_finite() {
-            Ok(())
-        } else {
-            Err(self.fail(field, fmt_exact(v), "must be a finite number"))
-        }
-    }
-    pub(crate) fn positive(&self, field: &str, v: f64) -> Result<(), ManoeuvreError> {
-        self.finite(field, v)?;
-        if v > 0.0 {
-            Ok(())
-        } else {
-            Err(self.fail(field, fmt_exact(v), "must be positive"))
-        }
-    }
-    /// The documented physical range of the field (see [`crate::scenario::ranges`]),
-    /// checked by the vehicle crate's one range helper.
-    pub(crate) fn within(&self, field: &str, v: f64, range: &Range) -> Result<(), ManoeuvreError> {
-        range
-            .check(v)
-            .map_err(|rule| self.fail(field, fmt_exact(v), rule))
     }
 }
 

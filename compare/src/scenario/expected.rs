@@ -93,11 +93,11 @@ impl Expected {
         );
         for (field, list) in lists {
             if list.is_empty() {
-                return Err(k.fail(&field, "[]", "must list at least one status"));
+                return Err(k.fail_text(&field, "[]", "must list at least one status"));
             }
             for (i, s) in list.iter().enumerate() {
                 if !Status::from_word(s).is_some_and(|st| Status::OUTCOMES.contains(&st)) {
-                    return Err(k.fail(
+                    return Err(k.fail_text(
                         &format!("{field}[{i}]"),
                         format!("\"{s}\""),
                         format!("must be one of {}", outcome_words().join(", ")),

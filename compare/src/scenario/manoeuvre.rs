@@ -141,22 +141,20 @@ pub struct OpenLoop {
     pub tau_drive: Option<Profile>,
 }
 
-impl Checker<'_> {
-    /// An initial angle: finite and strictly within a right angle.
-    fn angle(&self, field: &str, v: f64) -> Result<(), ManoeuvreError> {
-        self.finite(field, v)?;
-        if v.abs() < MAX_INITIAL_ANGLE_RAD {
-            Ok(())
-        } else {
-            Err(self.fail(
-                field,
-                vehicle::fmt_exact(v),
-                format!(
-                    "must lie strictly within ±{} rad (±90°)",
-                    vehicle::fmt_exact(MAX_INITIAL_ANGLE_RAD)
-                ),
-            ))
-        }
+/// An initial angle: finite and strictly within a right angle.
+fn check_angle(k: &Checker<'_>, field: &str, v: f64) -> Result<(), ManoeuvreError> {
+    k.finite(field, v)?;
+    if v.abs() < MAX_INITIAL_ANGLE_RAD {
+        Ok(())
+    } else {
+        Err(k.fail(
+            field,
+            v,
+            format!(
+                "must lie strictly within ±{} rad (±90°)",
+                vehicle::fmt_exact(MAX_INITIAL_ANGLE_RAD)
+            ),
+        ))
     }
 }
 
@@ -197,7 +195,7 @@ impl Manoeuvre {
 
     /// Check every rule; the first violation is returned.
     pub fn validate(&self, file: &Path) -> Result<(), ManoeuvreError> {
-        let k = Checker::new(file);
+        let k = Checker::new(file, "");
         // Sign first (the common mistake, and its plain message), then range.
         k.positive("duration_s", self.duration_s)?;
         k.positive("output_rate_hz", self.output_rate_hz)?;
@@ -216,7 +214,7 @@ impl Manoeuvre {
         if self.output_rate_hz > self.control_rate_hz {
             return Err(k.fail(
                 "output_rate_hz",
-                vehicle::fmt_exact(self.output_rate_hz),
+                self.output_rate_hz,
                 format!(
                     "must not exceed control_rate_hz = {} (samples are taken at control ticks)",
                     fmt_value(self.control_rate_hz)
@@ -227,7 +225,7 @@ impl Manoeuvre {
         if !is_whole(ratio) {
             return Err(k.fail(
                 "control_rate_hz",
-                vehicle::fmt_exact(self.control_rate_hz),
+                self.control_rate_hz,
                 format!(
                     "must be a whole multiple of output_rate_hz = {} (ratio {})",
                     fmt_value(self.output_rate_hz),
@@ -239,7 +237,7 @@ impl Manoeuvre {
         if steps > MAX_CONTROL_STEPS {
             return Err(k.fail(
                 "duration_s",
-                vehicle::fmt_exact(self.duration_s),
+                self.duration_s,
                 format!(
                     "gives {} control steps at control_rate_hz = {}: at most {}",
                     fmt_value(steps),
@@ -251,21 +249,20 @@ impl Manoeuvre {
         if !is_whole(steps) {
             return Err(k.fail(
                 "duration_s",
-                vehicle::fmt_exact(self.duration_s),
+                self.duration_s,
                 format!(
                     "must be a whole number of control periods 1/control_rate_hz = {} s ({} periods)",
                     fmt_value(1.0 / self.control_rate_hz),
                     fmt_value(steps)
-                ),
-            ));
+                )));
         }
         k.within(
             "initial.speed_mps",
             self.initial.speed_mps,
             &ranges::INITIAL_SPEED,
         )?;
-        k.angle("initial.roll_rad", self.initial.roll_rad)?;
-        k.angle("initial.steer_rad", self.initial.steer_rad)?;
+        check_angle(&k, "initial.roll_rad", self.initial.roll_rad)?;
+        check_angle(&k, "initial.steer_rad", self.initial.steer_rad)?;
         k.within(
             "initial.yaw_rate_radps",
             self.initial.yaw_rate_radps,
@@ -297,11 +294,7 @@ impl Manoeuvre {
             k.within("rider.yaw_rate.kp", y.kp, gain)?;
             k.within("rider.yaw_rate.ki", y.ki, gain)?;
             if y.sign != 1.0 && y.sign != -1.0 {
-                return Err(k.fail(
-                    "rider.yaw_rate.sign",
-                    vehicle::fmt_exact(y.sign),
-                    "must be +1 or -1",
-                ));
+                return Err(k.fail("rider.yaw_rate.sign", y.sign, "must be +1 or -1"));
             }
         }
         if let Some(road) = &self.road {

@@ -205,7 +205,7 @@ impl Profile {
                 if t1_s <= t0_s {
                     return Err(k.fail(
                         &f("t1_s"),
-                        vehicle::fmt_exact(*t1_s),
+                        *t1_s,
                         format!("must be after t0_s = {}", fmt_value(*t0_s)),
                     ));
                 }
@@ -242,7 +242,7 @@ impl Profile {
                     if end <= t0_s {
                         return Err(k.fail(
                             &f("t1_s"),
-                            vehicle::fmt_exact(*end),
+                            *end,
                             format!("must be after t0_s = {}", fmt_value(*t0_s)),
                         ));
                     }
@@ -251,10 +251,10 @@ impl Profile {
             }
             Profile::Table { t_s, value } => {
                 if t_s.is_empty() {
-                    return Err(k.fail(&f("t_s"), "[]", "must hold at least one point"));
+                    return Err(k.fail_text(&f("t_s"), "[]", "must hold at least one point"));
                 }
                 if value.len() != t_s.len() {
-                    return Err(k.fail(
+                    return Err(k.fail_text(
                         &f("value"),
                         format!("{} entries", value.len()),
                         format!("must have as many entries as t_s ({})", t_s.len()),
@@ -263,7 +263,7 @@ impl Profile {
                 for (i, t) in t_s.iter().enumerate() {
                     k.within(&format!("{at}.t_s[{i}]"), *t, time)?;
                     if i > 0 && *t <= t_s[i - 1] {
-                        return Err(k.fail(
+                        return Err(k.fail_text(
                             &format!("{at}.t_s[{i}]"),
                             fmt_value(*t),
                             format!(
@@ -281,7 +281,7 @@ impl Profile {
             }
             Profile::Sum { terms } => {
                 if terms.is_empty() {
-                    return Err(k.fail(&f("terms"), "[]", "must hold at least one profile"));
+                    return Err(k.fail_text(&f("terms"), "[]", "must hold at least one profile"));
                 }
                 // Each term may step anywhere within the signal's range.
                 for (i, p) in terms.iter().enumerate() {

@@ -109,6 +109,10 @@ pub fn manoeuvre_ranges() -> Vec<(&'static str, Range)> {
         ("initial.{roll,steer}_rad", ROLL_TARGET),
         ("initial.yaw_rate_radps", YAW_RATE),
         ("front_split", vehicle::ranges::FRONT_SPLIT),
+        (
+            "road.friction[i].scale, road.mu_split.{left,right}",
+            vehicle::ranges::FRICTION_SCALE,
+        ),
         ("inputs.* values", TORQUE_NM),
         ("rider.speed.target values", SPEED_TARGET),
         ("rider.yaw_rate.target values", YAW_RATE),

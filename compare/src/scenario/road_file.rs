@@ -21,6 +21,7 @@ use std::path::{Path, PathBuf};
 use multibody::road::{HeightGrid, Road, Surface};
 use serde::{Deserialize, Serialize};
 use vehicle::friction::{FrictionMap, FrictionPatch};
+use vehicle::ranges::FRICTION_SCALE;
 
 use crate::scenario::check::{Checker, ManoeuvreError, parse_error};
 
@@ -62,19 +63,19 @@ impl RoadSection {
         let Some(rel) = &self.height_field else {
             return Ok(());
         };
-        let k = Checker::new(manoeuvre_file);
+        let k = Checker::new(manoeuvre_file, "");
         let dir = manoeuvre_file.parent().unwrap_or(Path::new(""));
         let path = dir.join(rel);
         let shown = rel.display();
         let text = std::fs::read_to_string(&path).map_err(|e| {
-            k.fail(
+            k.fail_text(
                 "road.height_field",
                 &shown,
                 format!("cannot read {}: {e}", path.display()),
             )
         })?;
         let grid: HeightGrid = toml::from_str(&text).map_err(|e| {
-            k.fail(
+            k.fail_text(
                 "road.height_field",
                 &shown,
                 format!("{}: not a height grid: {}", path.display(), e.message()),
@@ -88,17 +89,17 @@ impl RoadSection {
     /// holding only that table), read, loaded relative to the file and
     /// checked; the file's other tables are not looked at.
     pub fn from_file(path: &Path) -> Result<Self, ManoeuvreError> {
-        let k = Checker::new(path);
+        let k = Checker::new(path, "");
         let text = std::fs::read_to_string(path).map_err(|source| ManoeuvreError::Io {
             file: path.to_path_buf(),
             source,
         })?;
         let table: toml::Table = toml::from_str(&text).map_err(|e| parse_error(&text, path, &e))?;
         let Some(road) = table.get("road") else {
-            return Err(k.fail("road", "(absent)", "the file must hold a [road] table"));
+            return Err(k.fail_text("road", "(absent)", "the file must hold a [road] table"));
         };
         let mut road = RoadSection::deserialize(road.clone())
-            .map_err(|e| k.fail("road", "(the table)", e.message()))?;
+            .map_err(|e| k.fail_text("road", "(the table)", e.message()))?;
         road.load(path)?;
         road.check(path)?;
         Ok(road)
@@ -134,14 +135,14 @@ impl RoadSection {
 
     /// Check the section (after [`RoadSection::load`]); the first violation is returned.
     pub(crate) fn check(&self, file: &Path) -> Result<(), ManoeuvreError> {
-        let k = Checker::new(file);
+        let k = Checker::new(file, "");
         if let Some(s) = self.mu_split {
             k.finite("road.mu_split.y_m", s.y_m)?;
-            k.positive("road.mu_split.left", s.left)?;
-            k.positive("road.mu_split.right", s.right)?;
+            k.within("road.mu_split.left", s.left, &FRICTION_SCALE)?;
+            k.within("road.mu_split.right", s.right, &FRICTION_SCALE)?;
         }
         if let (Some(path), None) = (&self.height_field, &self.grid) {
-            return Err(k.fail(
+            return Err(k.fail_text(
                 "road.height_field",
                 path.display(),
                 "was not read: load the manoeuvre with Manoeuvre::from_file",

@@ -75,7 +75,7 @@ pub fn linearize_symbolic(v: &Vehicle, options: Options) -> End {
 /// `awd linearize --model multibody [--equivalent] --speeds 15`; a machine
 /// that cannot be built is a refusal (exit 1), a failed analysis a failure.
 pub fn linearize_multibody(v: &Vehicle, config: &multibody::Config) -> End {
-    if let Err(e) = multibody::Machine::new(v, config) {
+    if let Err(e) = multibody::modes::check_start(v, config, SPEED_MPS) {
         return End::Refused(format!("cannot build the multibody machine: {e}"));
     }
     match multibody::modes::straight(v, config, SPEED_MPS) {

@@ -54,27 +54,51 @@ pub fn expand(pattern: &str) -> Vec<String> {
     vec![pattern.to_string()]
 }
 
-/// The value at dotted `path` of `doc`, if any.
-pub fn get<'a>(doc: &'a Table, path: &str) -> Option<&'a Value> {
-    let mut parts = path.split('.');
-    let mut v = doc.get(parts.next()?)?;
-    for p in parts {
-        v = v.as_table()?.get(p)?;
+/// One segment of a dotted path: a key, or a key and an index into its
+/// array (`friction[0]`).
+fn segment(p: &str) -> (&str, Option<usize>) {
+    match p.split_once('[') {
+        Some((key, rest)) => (key, rest.trim_end_matches(']').parse().ok()),
+        None => (p, None),
     }
-    Some(v)
 }
 
-/// `doc` with the leaf at dotted `path` set to `x` (its table must exist).
+/// The value at dotted `path` of `doc` (segments may index an array,
+/// `road.friction[0].scale`), if any.
+pub fn get<'a>(doc: &'a Table, path: &str) -> Option<&'a Value> {
+    let mut t = doc;
+    let mut parts = path.split('.').peekable();
+    while let Some(p) = parts.next() {
+        let (key, index) = segment(p);
+        let mut v = t.get(key)?;
+        if let Some(i) = index {
+            v = v.as_array()?.get(i)?;
+        }
+        if parts.peek().is_none() {
+            return Some(v);
+        }
+        t = v.as_table()?;
+    }
+    None
+}
+
+/// `doc` with the leaf at dotted `path` set to `x` (its table must exist;
+/// segments may index an array, as in [`get`]).
 pub fn set(doc: &Table, path: &str, x: f64) -> Table {
     let mut d = doc.clone();
     let (parent, leaf) = path.rsplit_once('.').map_or(("", path), |(p, l)| (p, l));
     let mut t = &mut d;
     if !parent.is_empty() {
         for p in parent.split('.') {
-            t = t
-                .get_mut(p)
-                .and_then(Value::as_table_mut)
-                .expect("parent table exists");
+            let (key, index) = segment(p);
+            let mut v = t.get_mut(key).expect("parent exists");
+            if let Some(i) = index {
+                v = v
+                    .as_array_mut()
+                    .and_then(|a| a.get_mut(i))
+                    .expect("indexed parent exists");
+            }
+            t = v.as_table_mut().expect("parent is a table");
         }
     }
     t.insert(leaf.to_string(), Value::Float(x));

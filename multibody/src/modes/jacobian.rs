@@ -57,9 +57,11 @@ pub struct Nominal {
 /// [s]: start rolling without slip, the modal speed loop
 /// ([`SpeedLoop::modal`]: PI on the drive torque split by the vehicle's
 /// front share, the drag times the rear radius fed forward) holds the
-/// forward speed of A; then freeze the torque.
+/// forward speed of A; then freeze the torque. A start the work budget
+/// cannot step is refused first ([`Machine::check_step_cost`]).
 pub fn settle(m: &mut Machine, speed: f64, settle_s: f64) -> Result<Nominal, ModesError> {
     m.set_straight_running(speed);
+    m.check_step_cost()?;
     let speed_loop = SpeedLoop::modal(m, speed);
     let run = speed_loop
         .run(

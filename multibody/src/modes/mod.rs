@@ -131,6 +131,16 @@ pub fn straight(
     analyse(vehicle, config, speed, &Settings::default()).map(|a| a.linearization)
 }
 
+/// Refuse up front a straight-running start at `speed` [m/s] that the work
+/// budget cannot step, by the rule `simulate` applies to a running start
+/// ([`Machine::check_step_cost`]: the field and the bound it implies), so
+/// that linearizing a machine refuses what simulating it refuses.
+pub fn check_start(vehicle: &Vehicle, config: &Config, speed: f64) -> Result<(), BuildError> {
+    let mut m = Machine::new(vehicle, config)?;
+    m.set_straight_running(speed);
+    m.check_step_cost()
+}
+
 /// Linearize about straight running at `speed` [m/s] with `settings`.
 pub fn analyse(
     vehicle: &Vehicle,
