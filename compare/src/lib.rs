@@ -36,6 +36,7 @@ pub mod signals;
 pub mod single_run;
 pub mod suite;
 pub mod sweep_plan;
+pub mod text_table;
 
 pub use catalogue::ModelId;
 pub use catalogue::{PlantBuildError, Setup, StartError, StepError, StepPlant};

@@ -1,7 +1,7 @@
 //! What the runs mean: model-against-model errors, per-run metrics, the
 //! steady-turn verification, the model family's steady turn and modes, the
 //! AWD metrics, the slip regime's metrics, the root loci and the modal report.
-//! May use `scenario`, `observation`, `plant`, `run`, `parallel`; never `suite` or `report`.
+//! May use `scenario`, `observation`, `plant`, `run`, `parallel`, `text_table`; never `suite` or `report`.
 
 pub mod awd;
 pub mod comparison;

@@ -15,6 +15,7 @@ use crate::analysis::trim_report::TrimReport;
 use crate::plant::symbolic_plant::symbolic_plant;
 use crate::run::{self, RunResult, RunSummary, Sample};
 use crate::scenario::manoeuvre::Manoeuvre;
+use crate::text_table::TextTable;
 
 /// The manoeuvre of the closed-loop run, relative to the repository root.
 pub const MANOEUVRE_FILE: &str = "fixtures/manoeuvres/steady_turn.toml";
@@ -22,6 +23,9 @@ pub const MANOEUVRE_FILE: &str = "fixtures/manoeuvres/steady_turn.toml";
 pub const RUN_DIR: &str = "steady_turn";
 /// File name of the Markdown report in the output directory.
 pub const REPORT_FILE: &str = "report.md";
+/// The model the verification runs: the paper's, named as the catalogue
+/// names it (`ModelId::Symbolic`; a test holds the two equal).
+pub const VERIFIED_MODEL: &str = "symbolic";
 /// Speed of the paper's steady turn [m/s].
 pub const TRIM_SPEED_MPS: f64 = 15.0;
 /// Yaw rate of the paper's steady turn [rad/s].
@@ -417,21 +421,16 @@ pub fn report_markdown(s: &SteadyTurnSummary) -> String {
     out
 }
 
-/// A short plain-text table for the terminal.
+/// A short plain-text table for the terminal, columns aligned, its title
+/// naming the model the verification runs (the paper's, `symbolic`).
 pub fn summary_table(s: &SteadyTurnSummary) -> String {
-    let mut out = String::new();
-    let line = |out: &mut String, c: [&str; 5]| {
-        let _ = writeln!(
-            out,
-            "{:<22} {:>11} {:>11} {:>23} {:>9}",
-            c[0], c[1], c[2], c[3], c[4]
-        );
-    };
-    line(&mut out, COLUMNS);
+    let mut t = TextTable::new(&COLUMNS, &[1, 2, 3, 4]);
     for r in rows(s) {
         let [a, b, c, d] = &r.cells;
-        line(&mut out, [r.quantity, a, b, c, d]);
+        t.row(&[r.quantity, a, b, c, d]);
     }
+    let mut out = format!("steady-turn verification, model {VERIFIED_MODEL}, against the paper\n");
+    out.push_str(&t.plain());
     let _ = writeln!(out, "run status: {}", s.run.status);
     out
 }
@@ -549,5 +548,7 @@ mod tests {
         let table = summary_table(&s);
         assert!(table.contains("run status: capsized"));
         assert!(table.contains("|ΔF| [N]"));
+        assert!(table.contains("model symbolic"), "{table}");
+        assert_eq!(VERIFIED_MODEL, crate::catalogue::ModelId::Symbolic.name());
     }
 }

@@ -7,7 +7,8 @@
 //! metric's name, and are written next to each golden value by [`bless`];
 //! the check uses the golden file's tolerance, so one metric can be
 //! loosened by editing its file. A metric passes when
-//! |current − golden| ≤ abs + rel·|golden|. The suite is deterministic
+//! |current − golden| ≤ abs + rel·|golden|. [`ci`] writes the verdict as
+//! JUnit XML and a GitHub job summary. The suite is deterministic
 //! (same inputs, bit-identical outputs on one machine); the tolerances only
 //! absorb floating-point differences between machines and compilers.
 
@@ -20,11 +21,13 @@ use serde_json::Value;
 
 use crate::report::output::{self, OutputError};
 use crate::suite::summary::{ManoeuvreSummary, SuiteSummary};
+use crate::text_table::TextTable;
 
 /// Name of the golden file of the root locus (without extension).
 pub const ROOT_LOCUS_GOLDEN: &str = "root_locus";
 /// Directory of the golden files, relative to the repository root.
 pub const GOLDEN_DIR: &str = "fixtures/golden";
+pub mod ci;
 mod tolerance;
 pub use tolerance::{DEFAULT_TOLERANCE, REL_TOL, SEP, TOLERANCES, Tolerance, tolerance_for};
 
@@ -286,6 +289,9 @@ pub struct Check {
     pub diff: Option<f64>,
     /// Allowed difference abs + rel·|golden| for numbers.
     pub allowed: Option<f64>,
+    /// The golden file's tolerance of a number (abs in the metric's unit).
+    #[serde(default)]
+    pub tolerance: Option<Tolerance>,
     /// The verdict.
     pub verdict: Verdict,
 }
@@ -324,6 +330,7 @@ fn check_file(golden: &GoldenFile, current: &GoldenFile, out: &mut Vec<Check>) {
             current: c.cloned(),
             diff: None,
             allowed: None,
+            tolerance: None,
             verdict,
         });
     }
@@ -358,6 +365,10 @@ fn check_file(golden: &GoldenFile, current: &GoldenFile, out: &mut Vec<Check>) {
             current: c.map(|c| format!("{:?}", c.value)),
             diff,
             allowed,
+            tolerance: g.map(|g| Tolerance {
+                abs: g.abs_tol,
+                rel: g.rel_tol,
+            }),
             verdict,
         });
     }
@@ -427,50 +438,59 @@ impl RegressReport {
             .collect()
     }
 
-    /// A Markdown report for a CI log: one row per golden file, then one row
-    /// per failing check, then the verdict.
+    /// A Markdown report for a CI log (columns padded, so the terminal
+    /// shows it aligned): one row per golden file, then one row per failing
+    /// check, then the verdict.
     pub fn markdown(&self) -> String {
         let mut o = String::new();
         let _ = writeln!(o, "## Regression against the golden results\n");
-        let _ = writeln!(o, "| golden file | checks | pass | fail | missing | new |");
-        let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|");
+        let mut t = TextTable::new(
+            &["golden file", "checks", "pass", "fail", "missing", "new"],
+            &[1, 2, 3, 4, 5],
+        );
         let mut files: Vec<&str> = self.checks.iter().map(|c| c.file.as_str()).collect();
         files.dedup();
         for f in files {
             let mine: Vec<&Check> = self.checks.iter().filter(|c| c.file == f).collect();
-            let count = |v: Verdict| mine.iter().filter(|c| c.verdict == v).count();
-            let _ = writeln!(
-                o,
-                "| {f} | {} | {} | {} | {} | {} |",
-                mine.len(),
+            let count = |v: Verdict| mine.iter().filter(|c| c.verdict == v).count().to_string();
+            t.row(&[
+                f.to_string(),
+                mine.len().to_string(),
                 count(Verdict::Pass),
                 count(Verdict::Fail),
                 count(Verdict::Missing),
-                count(Verdict::New)
-            );
+                count(Verdict::New),
+            ]);
         }
+        o.push_str(&t.markdown());
         let failures = self.failures();
         if !failures.is_empty() {
-            let _ = writeln!(
-                o,
-                "\n| golden file | metric | golden | current | \\|diff\\| | allowed | verdict |"
+            let mut t = TextTable::new(
+                &[
+                    "golden file",
+                    "metric",
+                    "golden",
+                    "current",
+                    "|diff|",
+                    "allowed",
+                    "verdict",
+                ],
+                &[2, 3, 4, 5],
             );
-            let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---|");
+            let sci = |x: Option<f64>| x.map_or_else(|| "—".to_string(), |d| format!("{d:.3e}"));
             for c in failures {
-                let _ = writeln!(
-                    o,
-                    "| {} | {} | {} | {} | {} | {} | {:?} |",
-                    c.file,
-                    c.name,
-                    c.golden.as_deref().unwrap_or("—").replace('|', "\\|"),
-                    c.current.as_deref().unwrap_or("—").replace('|', "\\|"),
-                    c.diff
-                        .map_or_else(|| "—".to_string(), |d| format!("{d:.3e}")),
-                    c.allowed
-                        .map_or_else(|| "—".to_string(), |d| format!("{d:.3e}")),
-                    c.verdict
-                );
+                t.row(&[
+                    c.file.clone(),
+                    c.name.clone(),
+                    c.golden.clone().unwrap_or_else(|| "—".to_string()),
+                    c.current.clone().unwrap_or_else(|| "—".to_string()),
+                    sci(c.diff),
+                    sci(c.allowed),
+                    format!("{:?}", c.verdict),
+                ]);
             }
+            let _ = writeln!(o);
+            o.push_str(&t.markdown());
         }
         for u in &self.unmatched_files {
             let _ = writeln!(o, "\n- {u}");

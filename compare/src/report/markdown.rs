@@ -10,6 +10,10 @@ use crate::report::layout::FIGURES_DIR;
 use crate::run::STATUS_OK;
 use crate::suite::summary::{CaseSummary, ManoeuvreSummary, SuiteSummary};
 use crate::suite::table::SYMBOLIC;
+use crate::text_table::TextTable;
+
+/// Prefix of the terminal's lines of the paper's numbers.
+pub const PAPER_PREFIX: &str = "paper: ";
 
 /// A number with `d` decimals, or a dash.
 fn num(x: Option<f64>, d: usize) -> String {
@@ -400,13 +404,21 @@ pub fn report_markdown(s: &SuiteSummary) -> String {
     o
 }
 
-/// A short plain-text table for the terminal: one line per run.
+/// A short plain-text table for the terminal: one line per run, then the
+/// paper's numbers next to ours, each line naming its manoeuvre and model;
+/// columns aligned whatever the names' length.
 pub fn summary_table(s: &SuiteSummary) -> String {
-    let mut o = String::new();
-    let _ = writeln!(
-        o,
-        "{:<22} {:<8} {:<10} {:<22} {:>10} {:>10} {:>10}",
-        "manoeuvre", "case", "model", "status", "max|φ| deg", "final V", "HR"
+    let mut runs = TextTable::new(
+        &[
+            "manoeuvre",
+            "case",
+            "model",
+            "status",
+            "max|φ| deg",
+            "final V",
+            "HR",
+        ],
+        &[4, 5, 6],
     );
     for m in &s.manoeuvres {
         for c in &m.cases {
@@ -421,33 +433,41 @@ pub fn summary_table(s: &SuiteSummary) -> String {
                 Some(t) if c.status != STATUS_OK => format!("{} at {t:.2} s", c.status),
                 _ => c.status.clone(),
             };
-            let _ = writeln!(
-                o,
-                "{:<22} {:<8} {:<10} {:<22} {:>10} {:>10} {:>10}",
-                m.name,
-                c.case,
-                c.model,
+            runs.row(&[
+                m.name.clone(),
+                c.case.clone(),
+                c.model.clone(),
                 st,
                 num(
                     c.metrics.as_ref().map(|x| x.max_abs_roll_rad.to_degrees()),
-                    2
+                    2,
                 ),
                 num(c.metrics.as_ref().map(|x| x.final_speed_mps), 2),
                 num(hr, 4),
-            );
+            ]);
         }
     }
+    let mut o = runs.plain();
+    let mut paper = TextTable::new(
+        &["manoeuvre", "model", "quantity", "ours", "paper", "kind"],
+        &[3, 4],
+    );
     for m in &s.manoeuvres {
         for r in &m.paper {
-            let _ = writeln!(
-                o,
-                "paper: {:<16} {:<34} ours {:>12} paper {}",
-                m.name,
-                r.quantity,
+            paper.row(&[
+                m.name.clone(),
+                r.model.clone(),
+                r.quantity.clone(),
                 r.ours
                     .map_or_else(|| "—".to_string(), |x| format!("{x:.4}")),
-                r.paper
-            );
+                format!("{}", r.paper),
+                r.kind.clone(),
+            ]);
+        }
+    }
+    if !paper.rows.is_empty() {
+        for line in paper.plain().lines() {
+            let _ = writeln!(o, "{PAPER_PREFIX}{line}");
         }
     }
     o

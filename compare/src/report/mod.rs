@@ -1,7 +1,7 @@
 //! Everything written: figures (SVG, PNG), the Markdown reports,
 //! `summary.json`, `timings.json`, per-run CSV, per-case MCAP, written
 //! atomically through a staging directory. May use `suite` (what it reports
-//! on), `analysis`, `run`, `observation`, `signals`, `parallel`; nothing uses it but `regress` and the CLI.
+//! on), `analysis`, `run`, `observation`, `signals`, `parallel`, `text_table`; nothing uses it but `regress` and the CLI.
 
 pub mod family_report;
 pub mod figures;

@@ -60,17 +60,65 @@ impl CaseSummary {
     }
 }
 
-/// A model-against-model comparison of one case.
+/// A model-against-model comparison of one case; in JSON its result is
+/// flattened beside `case`: `"status": "ok"` with the metrics, or
+/// `"status": "failed"` with the `reason` (`docs/summary.schema.json`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CaseComparison {
     /// Case label.
     pub case: String,
     /// The metrics, or why the runs could not be compared.
+    #[serde(flatten, with = "status_tagged")]
     pub result: Result<Comparison, String>,
     /// Speed and slip errors over the common span (the slip regime's
     /// comparison); null when the span holds no sample.
     #[serde(default)]
     pub slip: Option<SlipErrors>,
+}
+
+/// `Result<Comparison, String>` as JSON speaks it: an object tagged by
+/// `status` (`ok` with the comparison's fields, `failed` with a `reason`),
+/// not serde's `{"Ok": …}` / `{"Err": …}`.
+mod status_tagged {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    use crate::analysis::comparison::Comparison;
+
+    /// The tagged form, borrowed for writing.
+    #[derive(Serialize)]
+    #[serde(tag = "status", rename_all = "snake_case")]
+    enum Out<'a> {
+        Ok(&'a Comparison),
+        Failed { reason: &'a str },
+    }
+
+    /// The tagged form, owned for reading.
+    #[derive(Deserialize)]
+    #[serde(tag = "status", rename_all = "snake_case")]
+    enum In {
+        Ok(Comparison),
+        Failed { reason: String },
+    }
+
+    pub(super) fn serialize<S: Serializer>(
+        r: &Result<Comparison, String>,
+        s: S,
+    ) -> Result<S::Ok, S::Error> {
+        match r {
+            Ok(c) => Out::Ok(c),
+            Err(reason) => Out::Failed { reason },
+        }
+        .serialize(s)
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> Result<Result<Comparison, String>, D::Error> {
+        Ok(match In::deserialize(d)? {
+            In::Ok(c) => Ok(c),
+            In::Failed { reason } => Err(reason),
+        })
+    }
 }
 
 /// One of the paper's numbers next to ours.
@@ -248,4 +296,29 @@ pub fn display_path(path: &Path) -> String {
         .unwrap_or_else(|| path.to_path_buf())
         .display()
         .to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference: docs/summary.schema.json's failed comparison
+    /// (`{"case", "status": "failed", "reason", "slip"}`). Bug caught:
+    /// serde's `{"result": {"Err": …}}` written again, or a summary that
+    /// cannot be read back.
+    #[test]
+    fn a_failed_comparison_is_tagged_and_reads_back() {
+        let c = CaseComparison {
+            case: "-".to_string(),
+            result: Err("too short".to_string()),
+            slip: None,
+        };
+        let v = serde_json::to_value(&c).unwrap();
+        assert_eq!(
+            v,
+            serde_json::json!({"case": "-", "status": "failed", "reason": "too short", "slip": null})
+        );
+        let back: CaseComparison = serde_json::from_value(v).unwrap();
+        assert_eq!(back, c);
+    }
 }
