@@ -18,6 +18,18 @@ VEHICLE_FILE = REPO / "fixtures" / "vehicles" / "paper_awd.toml"
 MANOEUVRES = REPO / "fixtures" / "manoeuvres"
 #: Length of the shortened test manoeuvres [s]: past the lean-in pulse's start.
 SHORT_DURATION_S = 2.0
+#: A 2 s straight run at 15 m/s as a manoeuvre file: every model completes
+#: it, quickly (the CLI tests of regress, compare and report.html).
+SHORT_STRAIGHT = """name = "short"
+description = "2 s straight"
+duration_s = 2.0
+output_rate_hz = 10.0
+control_rate_hz = 100.0
+[initial]
+speed_mps = 15.0
+[rider.speed]
+target = { kind = "constant", value = 15.0 }
+"""
 
 
 def awd_binary() -> Path:

@@ -14,21 +14,10 @@ import jsonschema
 import pytest
 import xmlschema
 
-from conftest import REPO, run_cli
+from conftest import REPO, SHORT_STRAIGHT, run_cli
 
 JUNIT_XSD = REPO / "fixtures" / "schemas" / "junit" / "JUnit.xsd"
 SUMMARY_SCHEMA = REPO / "docs" / "summary.schema.json"
-#: A 2 s straight run at 15 m/s: every model completes it, quickly.
-SHORT = """name = "short"
-description = "2 s straight"
-duration_s = 2.0
-output_rate_hz = 10.0
-control_rate_hz = 100.0
-[initial]
-speed_mps = 15.0
-[rider.speed]
-target = { kind = "constant", value = 15.0 }
-"""
 #: The golden value the failing check moves.
 METRIC = "-/symbolic/final_speed_mps"
 #: How far it is moved [m/s]: far outside its tolerance (1e-9 + 1e-6·|v|).
@@ -38,7 +27,7 @@ SHIFT_MPS = 1.0
 @pytest.fixture(scope="module")
 def short_file(tmp_path_factory):
     f = tmp_path_factory.mktemp("short") / "short.toml"
-    f.write_text(SHORT)
+    f.write_text(SHORT_STRAIGHT)
     return f
 
 

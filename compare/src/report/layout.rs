@@ -2,6 +2,8 @@
 
 /// File name of the Markdown report.
 pub const REPORT_FILE: &str = "report.md";
+/// File name of the report as one self-contained page (`report::html`).
+pub const HTML_FILE: &str = "report.html";
 /// File name of the summary with every number.
 pub const SUMMARY_FILE: &str = "summary.json";
 /// File name of the wall-clock timings (not deterministic).

@@ -1,10 +1,11 @@
-//! Everything written: figures (SVG, PNG), the Markdown reports,
+//! Everything written: figures (SVG, PNG), the Markdown reports and `report.html`,
 //! `summary.json`, `timings.json`, per-run CSV, per-case MCAP, written
 //! atomically through a staging directory. May use `suite` (what it reports
 //! on), `analysis`, `run`, `observation`, `signals`, `parallel`, `text_table`; nothing uses it but `regress` and the CLI.
 
 pub mod family_report;
 pub mod figures;
+pub mod html;
 pub mod layout;
 pub mod low_grip;
 pub mod markdown;
@@ -16,7 +17,7 @@ pub mod width_report;
 pub mod write;
 
 pub use figures::FigureError;
-pub use layout::{FIGURES_DIR, MCAP_FILE, REPORT_FILE, SUMMARY_FILE, TIMINGS_FILE};
+pub use layout::{FIGURES_DIR, HTML_FILE, MCAP_FILE, REPORT_FILE, SUMMARY_FILE, TIMINGS_FILE};
 pub use markdown::{manoeuvre_markdown, report_markdown, suite_warnings, summary_table};
 pub use mcap_log::McapLogError;
 pub use output::OutputError;

@@ -10,7 +10,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::parallel::parallel_map;
 use crate::report::figures::{self, FigureError};
-use crate::report::layout::{FIGURES_DIR, MCAP_FILE, REPORT_FILE, SUMMARY_FILE, TIMINGS_FILE};
+use crate::report::html;
+use crate::report::layout::{
+    FIGURES_DIR, HTML_FILE, MCAP_FILE, REPORT_FILE, SUMMARY_FILE, TIMINGS_FILE,
+};
 use crate::report::markdown::{manoeuvre_markdown, report_markdown};
 use crate::report::mcap_log::{self, ErrorLog, McapLogError, ModelLog};
 use crate::report::output::{self, OutputError};
@@ -157,8 +160,15 @@ pub fn write_outputs_with(
         files.push(path);
     }
     let report = out.join(REPORT_FILE);
-    output::write_atomic(&report, report_markdown(summary).as_bytes())?;
+    let markdown = report_markdown(summary);
+    output::write_atomic(&report, markdown.as_bytes())?;
     files.push(report);
+    let page = out.join(HTML_FILE);
+    output::write_atomic(
+        &page,
+        html::report_html(summary, &markdown, out)?.as_bytes(),
+    )?;
+    files.push(page);
     let summary_path = out.join(SUMMARY_FILE);
     output::write_json(&summary_path, summary)?;
     files.push(summary_path);
