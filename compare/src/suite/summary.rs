@@ -96,7 +96,7 @@ mod status_tagged {
     #[derive(Deserialize)]
     #[serde(tag = "status", rename_all = "snake_case")]
     enum In {
-        Ok(Comparison),
+        Ok(Box<Comparison>),
         Failed { reason: String },
     }
 
@@ -115,7 +115,7 @@ mod status_tagged {
         d: D,
     ) -> Result<Result<Comparison, String>, D::Error> {
         Ok(match In::deserialize(d)? {
-            In::Ok(c) => Ok(c),
+            In::Ok(c) => Ok(*c),
             In::Failed { reason } => Err(reason),
         })
     }
