@@ -3,6 +3,7 @@
 //! rooms; `anyhow` lives here only.
 
 mod compare;
+mod fmu;
 mod linearize;
 mod model_arg;
 mod regress;
@@ -98,6 +99,8 @@ pub(crate) enum Command {
     Reproduce(reproduce::ReproduceArgs),
     /// Run one manoeuvre (or sweep) on every model and report the comparison.
     Compare(compare::CompareArgs),
+    /// Write a model of a vehicle as an FMI 3.0 co-simulation FMU (docs/fmu.md).
+    Fmu(fmu::FmuArgs),
     /// Run the paper suite and compare every metric with fixtures/golden/.
     Regress(regress::RegressArgs),
     /// Run a parameter plan (or shard i/N of it) into one table; or merge the shards' tables.
@@ -143,6 +146,7 @@ pub(crate) fn main() -> ExitCode {
         Command::Simulate(a) => simulate::cmd_simulate(&a),
         Command::Reproduce(a) => reproduce::cmd_reproduce(&a),
         Command::Compare(a) => compare::cmd_compare(&a),
+        Command::Fmu(a) => fmu::cmd_fmu(&a),
         Command::Regress(a) => regress::cmd_regress(&a),
         Command::Sweep(a) => {
             sweep::run(&a).map(|ok| if ok { Outcome::Ok } else { Outcome::RunFailed })
