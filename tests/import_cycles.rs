@@ -11,7 +11,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The workspace crates whose files are checked.
-const CRATES: [&str; 4] = ["vehicle", "symbolic", "multibody", "compare"];
+const CRATES: [&str; 5] = ["vehicle", "symbolic", "multibody", "compare", "fmu"];
 
 /// Files of the circles still open (issue 11). A circle all of whose files
 /// are listed is tolerated, not required: drop the entries once those
