@@ -259,7 +259,11 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: Fmi3Instance) -> S
 /// `instance` is null or an instance of this FMU not yet freed.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: Fmi3Instance) -> Status {
-    unsafe { with(instance, "fmi3Terminate", |i, _| i.terminate().map(|()| Status::Ok)) }
+    unsafe {
+        with(instance, "fmi3Terminate", |i, _| {
+            i.terminate().map(|()| Status::Ok)
+        })
+    }
 }
 
 /// `fmi3Reset`: back to the state after instantiation.

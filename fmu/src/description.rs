@@ -18,7 +18,9 @@ pub const PLATFORMS: [&str; 1] = ["x86_64-linux"];
 
 /// A unit of the signal table that has no SI definition here.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unit `{unit}` of variable `{variable}` has no definition in fmu/src/description.rs (SI_UNITS)")]
+#[error(
+    "unit `{unit}` of variable `{variable}` has no definition in fmu/src/description.rs (SI_UNITS)"
+)]
 pub struct UnknownUnit {
     /// The unit as the table writes it.
     pub unit: String,
@@ -137,7 +139,11 @@ pub fn model_description(
     x.push_str("  </UnitDefinitions>\n");
     x.push_str("  <LogCategories>\n");
     for (name, what) in crate::log::CATEGORIES {
-        let _ = writeln!(x, r#"    <Category name="{name}" description="{}"/>"#, esc(what));
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{name}" description="{}"/>"#,
+            esc(what)
+        );
     }
     x.push_str("  </LogCategories>\n");
     let _ = writeln!(

@@ -135,7 +135,11 @@ impl Instance {
         self.expect(&[Phase::Initialization], "fmi3ExitInitializationMode")?;
         self.ensure_plant()?;
         self.phase = Phase::Step;
-        Ok(self.plant.as_ref().map(StepPlant::warnings).unwrap_or_default())
+        Ok(self
+            .plant
+            .as_ref()
+            .map(StepPlant::warnings)
+            .unwrap_or_default())
     }
 
     /// fmi3Terminate.
@@ -225,7 +229,9 @@ impl Instance {
                     &format!("setting parameter {name}"),
                 )?;
                 if !value.is_finite() {
-                    return Err(error(format!("parameter {name} = {value} {unit} is not finite")));
+                    return Err(error(format!(
+                        "parameter {name} = {value} {unit} is not finite"
+                    )));
                 }
                 match p {
                     Param::SpeedMps => self.initial.speed_mps = value,
@@ -252,20 +258,25 @@ impl Instance {
     pub fn get_string(&self, vr: ValueRef) -> Result<&CString, FmuError> {
         match Self::variable(vr)? {
             Variable::Model => Ok(&self.model_c),
-            _ => Err(error(format!("value reference {vr} is not a String variable"))),
+            _ => Err(error(format!(
+                "value reference {vr} is not a String variable"
+            ))),
         }
     }
 
     /// fmi3SetString: the model, by its catalogue name.
     pub fn set_string(&mut self, vr: ValueRef, value: &str) -> Result<(), FmuError> {
         if Self::variable(vr)? != Variable::Model {
-            return Err(error(format!("value reference {vr} is not a String variable")));
+            return Err(error(format!(
+                "value reference {vr} is not a String variable"
+            )));
         }
         self.expect(
             &[Phase::Instantiated, Phase::Initialization],
             "setting parameter model",
         )?;
-        self.model = ModelId::from_name(value).map_err(|e| error(format!("parameter model: {e}")))?;
+        self.model =
+            ModelId::from_name(value).map_err(|e| error(format!("parameter model: {e}")))?;
         self.model_c = CString::new(self.model.name()).unwrap_or_default();
         self.plant = None;
         Ok(())

@@ -31,9 +31,18 @@ pub type LogFn = unsafe extern "C" fn(
 
 /// The log categories of the model description: name, meaning.
 pub const CATEGORIES: [(&str, &str); 3] = [
-    ("logStatusWarning", "warnings: adjustments the model made to the data"),
-    ("logStatusDiscard", "a step the model failed (capsized, diverged, ...)"),
-    ("logStatusError", "a refused call: bad value reference, value or state"),
+    (
+        "logStatusWarning",
+        "warnings: adjustments the model made to the data",
+    ),
+    (
+        "logStatusDiscard",
+        "a step the model failed (capsized, diverged, ...)",
+    ),
+    (
+        "logStatusError",
+        "a refused call: bad value reference, value or state",
+    ),
 ];
 
 /// The category of a status.

@@ -39,8 +39,8 @@ pub enum PackageError {
     },
     /// The binary is missing.
     #[error(
-        "the FMU binary {} is missing: build it with `cargo build -p awd-fmu` \
-         (the same profile as this awd, so it lands next to it)",
+        "the FMU binary {} (or deps/{CDYLIB_FILE} beside it) is missing: build it \
+         with `cargo build -p awd-fmu` (the same profile as this awd, so it lands next to it)",
         path.display()
     )]
     MissingBinary {
@@ -83,14 +83,21 @@ pub struct FmuSpec<'a> {
     pub stop_time_s: f64,
 }
 
-/// The cdylib beside the executable `exe` (cargo puts both in target/<profile>/).
+/// The cdylib cargo built beside the executable `exe`: in its directory
+/// (target/<profile>/, where `cargo build` puts it) or its `deps/` (where
+/// `cargo test` leaves it, not copying it up); the newer if both.
 pub fn binary_beside(exe: &Path) -> Result<PathBuf, PackageError> {
-    let path = exe.parent().unwrap_or(Path::new(".")).join(CDYLIB_FILE);
-    if path.is_file() {
-        Ok(path)
-    } else {
-        Err(PackageError::MissingBinary { path })
-    }
+    let dir = exe.parent().unwrap_or(Path::new("."));
+    let candidates = [dir.join(CDYLIB_FILE), dir.join("deps").join(CDYLIB_FILE)];
+    let modified = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    candidates
+        .iter()
+        .filter(|p| p.is_file())
+        .max_by_key(|p| modified(p))
+        .cloned()
+        .ok_or_else(|| PackageError::MissingBinary {
+            path: candidates[0].clone(),
+        })
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, PackageError> {
@@ -108,12 +115,13 @@ pub fn write_fmu(spec: &FmuSpec, binary: &Path, out: &Path) -> Result<Vec<String
     let vehicle = Vehicle::from_toml_str(&vehicle_text, spec.vehicle_file)?;
     check_step("--step", spec.step_s)?;
     let start = start_manoeuvre(spec.initial, None);
-    let plant = StepPlant::new(spec.model, &vehicle, Setup::default(), start).map_err(|source| {
-        PackageError::Start {
-            model: spec.model.name(),
-            source,
-        }
-    })?;
+    let plant =
+        StepPlant::new(spec.model, &vehicle, Setup::default(), start).map_err(|source| {
+            PackageError::Start {
+                model: spec.model.name(),
+                source,
+            }
+        })?;
     let warnings = plant.warnings();
     let settings = FmuSettings::new(spec.model, spec.initial, spec.step_s, &vehicle_text);
     let xml = model_description(&settings, &vehicle.name, spec.stop_time_s)?;
@@ -137,7 +145,10 @@ pub fn write_fmu(spec: &FmuSpec, binary: &Path, out: &Path) -> Result<Vec<String
             &so,
         ),
         (format!("resources/{VEHICLE_FILE}"), &vehicle_bytes),
-        (format!("resources/{SETTINGS_FILE}"), settings_text.as_bytes()),
+        (
+            format!("resources/{SETTINGS_FILE}"),
+            settings_text.as_bytes(),
+        ),
     ];
     for (name, bytes) in entries {
         z.start_file(name, opts).map_err(zip_err)?;

@@ -81,7 +81,11 @@ impl Param {
                 "m/s",
                 "initial forward speed, wheels rolling without slip",
             ),
-            Param::RollRad => ("initial_roll_rad", "rad", "initial roll φ, positive leaning right"),
+            Param::RollRad => (
+                "initial_roll_rad",
+                "rad",
+                "initial roll φ, positive leaning right",
+            ),
             Param::SteerRad => (
                 "initial_steer_rad",
                 "rad",
@@ -173,7 +177,10 @@ mod tests {
                 seen.push(v);
             }
         }
-        assert_eq!(seen.len(), 1 + INPUTS.len() + Param::ALL.len() + 1 + SIGNALS.len());
+        assert_eq!(
+            seen.len(),
+            1 + INPUTS.len() + Param::ALL.len() + 1 + SIGNALS.len()
+        );
         assert_eq!(Variable::of(last_vr() + 1), None);
         for p in Param::ALL {
             assert_eq!(Variable::of(p.vr()), Some(Variable::Param(p)));

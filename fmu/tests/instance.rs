@@ -60,14 +60,21 @@ fn the_instance_steps_bit_for_bit_as_the_catalogue_plant() {
             tau_front: 10.0 - t,
             tau_steer: -2.0 * t,
         };
-        for (k, v) in [u.tau_rear, u.tau_front, u.tau_steer].into_iter().enumerate() {
+        for (k, v) in [u.tau_rear, u.tau_front, u.tau_steer]
+            .into_iter()
+            .enumerate()
+        {
             fmu.set_float64(VR_INPUT0 + k as u32, v).unwrap();
         }
         // The importer's communication point and step, as fmpy computes them.
         let (t0, t1) = (n as f64 * STEP_S, (n + 1) as f64 * STEP_S);
         fmu.do_step(t0, t1 - t0).unwrap();
         plant.advance(&u, STEP_S).unwrap();
-        assert_eq!(outputs(&mut fmu), vector(&plant.observe()).to_vec(), "step {n}");
+        assert_eq!(
+            outputs(&mut fmu),
+            vector(&plant.observe()).to_vec(),
+            "step {n}"
+        );
     }
     assert_eq!(
         fmu.get_float64(VR_TIME).unwrap(),
@@ -93,7 +100,10 @@ fn calls_out_of_order_or_out_of_range_are_errors() {
         e.message
     };
     refused(fmu.do_step(0.0, STEP_S), "step before initialization");
-    assert!(fmu.get_float64(VR_OUTPUT0).is_err(), "output before initialization");
+    assert!(
+        fmu.get_float64(VR_OUTPUT0).is_err(),
+        "output before initialization"
+    );
     assert!(fmu.get_float64(last_vr() + 1).is_err());
     fmu.set_float64(Param::SpeedMps.vr(), 12.0).unwrap();
     fmu.enter_initialization(0.0).unwrap();
@@ -103,16 +113,25 @@ fn calls_out_of_order_or_out_of_range_are_errors() {
     assert!((v - 12.0).abs() < 1e-9, "{v}");
     fmu.exit_initialization().unwrap();
     assert_eq!(fmu.phase(), Phase::Step);
-    let m = refused(fmu.set_float64(Param::SpeedMps.vr(), 10.0), "parameter in step mode");
+    let m = refused(
+        fmu.set_float64(Param::SpeedMps.vr(), 10.0),
+        "parameter in step mode",
+    );
     assert!(m.contains("initial_speed_mps"), "{m}");
     let m = refused(fmu.set_float64(VR_INPUT0, f64::INFINITY), "infinite torque");
     assert!(m.contains(INPUTS[0].name), "{m}");
     let m = refused(fmu.do_step(0.5, STEP_S), "a point not the FMU's time");
     assert!(m.contains("currentCommunicationPoint"), "{m}");
     refused(fmu.do_step(0.0, f64::NAN), "NaN step");
-    let m = refused(fmu.set_string(awd_fmu::variables::VR_MODEL, "bicycle"), "model later");
+    let m = refused(
+        fmu.set_string(awd_fmu::variables::VR_MODEL, "bicycle"),
+        "model later",
+    );
     assert!(m.contains("not allowed"), "{m}");
     fmu.reset();
-    let m = refused(fmu.set_string(awd_fmu::variables::VR_MODEL, "bicycle"), "unknown model");
+    let m = refused(
+        fmu.set_string(awd_fmu::variables::VR_MODEL, "bicycle"),
+        "unknown model",
+    );
     assert!(m.contains("unknown model"), "{m}");
 }

@@ -36,11 +36,11 @@ pub(crate) struct FmuArgs {
     #[arg(long)]
     pub(crate) manoeuvre: Option<PathBuf>,
     /// Start speed [m/s] (default: the manoeuvre's, else 15).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) speed: Option<f64>,
     /// Fixed communication step [s] (default: the manoeuvre's control
     /// period, else 1/100).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub(crate) step: Option<f64>,
 }
 
