@@ -1,5 +1,5 @@
 """What CI systems read of a run (issue 22): `awd regress --junit` checked
-against the JUnit XSD CI readers follow (fixtures/schemas/junit/JUnit.xsd),
+against the JUnit XSD CI readers follow (fixtures/schemas/junit/junit.xsd),
 and `summary.json` against its published JSON Schema
 (docs/summary.schema.json), both on a short manoeuvre run by the CLI."""
 
@@ -16,7 +16,7 @@ import xmlschema
 
 from conftest import REPO, SHORT_STRAIGHT, run_cli
 
-JUNIT_XSD = REPO / "fixtures" / "schemas" / "junit" / "JUnit.xsd"
+JUNIT_XSD = REPO / "fixtures" / "schemas" / "junit" / "junit.xsd"
 SUMMARY_SCHEMA = REPO / "docs" / "summary.schema.json"
 #: The golden value the failing check moves.
 METRIC = "-/symbolic/final_speed_mps"
@@ -43,8 +43,8 @@ def regress(short_file, golden, *extra, check=True):
 def test_regress_junit_is_valid_and_its_failure_names_metric_golden_value_tolerance(
     short_file, junit_schema, tmp_path
 ):
-    """Reference: the Apache Ant JUnit XSD (Windy Road's, what Jenkins,
-    GitLab and GitHub's JUnit readers follow). Bug caught: a required
+    """Reference: the JUnit XML structure Apache Ant writes and Jenkins,
+    GitLab and GitHub's JUnit readers follow (fixtures/schemas/junit/junit.xsd). Bug caught: a required
     attribute or element missing (hostname, timestamp, properties,
     system-out), a failure without its type, or a failure that does not
     carry the metric, golden value, current value and tolerance."""

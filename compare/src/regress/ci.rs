@@ -159,8 +159,8 @@ hostname=\"{}\" tests=\"{}\" failures=\"{failed}\" errors=\"0\" skipped=\"0\" ti
     let _ = writeln!(o, "  </testsuite>");
 }
 
-/// The report as JUnit XML (the Apache Ant schema CI systems read:
-/// `fixtures/schemas/junit/JUnit.xsd`): one test suite per golden file,
+/// The report as JUnit XML (the Apache Ant structure CI systems read, our schema
+/// `fixtures/schemas/junit/junit.xsd`): one test suite per golden file,
 /// one test case per metric group, failing when any of its checks does
 /// not pass; unmatched golden files are one failing case of their own.
 pub fn junit_xml(r: &RegressReport, run: &JunitRun) -> String {
