@@ -104,7 +104,7 @@ impl Checker<'_> {
                 return Err(self.fail(
                     &f(name),
                     b,
-                    &format!(
+                    format!(
                         "gives a slip stiffness B·C·D = {} N above the stiff-tire limit {} N",
                         fmt_value(stiffness),
                         fmt_value(r::MAX_SLIP_STIFFNESS_N)

@@ -88,7 +88,7 @@ pub(crate) fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<()
         return Err(k.fail(
             "swingarm.length",
             s.length,
-            &format!(
+            format!(
                 "must exceed the height difference {} m between pivot and rear axle",
                 fmt_value(rise)
             ),
@@ -126,7 +126,7 @@ pub(crate) fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<()
         return Err(k.fail(
             "rider.mass",
             rd.mass,
-            &format!(
+            format!(
                 "rider + swingarm + rear wheel must weigh less than the rear frame (main frame mass left: {} kg)",
                 fmt_value(rear_rest)
             ),
@@ -137,7 +137,7 @@ pub(crate) fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<()
         return Err(k.fail(
             "fork.slider_mass",
             f.slider_mass,
-            &format!(
+            format!(
                 "sliders + front wheel must weigh less than the front frame (steering head mass left: {} kg)",
                 fmt_value(front_rest)
             ),
@@ -168,7 +168,7 @@ pub(crate) fn validate(m: &MultibodySpec, v: &Vehicle, file: &Path) -> Result<()
             return Err(k.fail(
                 &n("radial_stiffness"),
                 t.radial_stiffness,
-                &format!(
+                format!(
                     "the static deflection {} m under the {name} static load {} N must not exceed the crown radius {} m (the rim would reach the road): at least {} N/m",
                     fmt_value(deflection),
                     fmt_value(load),

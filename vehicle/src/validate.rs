@@ -33,7 +33,7 @@ pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
     }
     let a_expected = (g.l + g.trail) * g.caster.cos();
     if (g.a - a_expected).abs() > GEOMETRY_TOLERANCE_M {
-        return Err(k.fail("geometry.a", g.a, &format!("must equal (l + t) cos(caster) = {} within {} m (the front contact lies the trail behind the steering axis' ground point)", fmt_value(a_expected), fmt_value(GEOMETRY_TOLERANCE_M))));
+        return Err(k.fail("geometry.a", g.a, format!("must equal (l + t) cos(caster) = {} within {} m (the front contact lies the trail behind the steering axis' ground point)", fmt_value(a_expected), fmt_value(GEOMETRY_TOLERANCE_M))));
     }
     if g.rear_crown_radius >= g.rear_radius {
         return Err(k.fail(
@@ -120,7 +120,7 @@ pub(crate) fn check(v: &Vehicle, file: &Path) -> Result<(), VehicleError> {
                 return Err(k.fail(
                     &f(n),
                     i,
-                    &format!(
+                    format!(
                         "must not exceed mass × (radius + crown radius)² = {} kg m² (no wheel of that mass and size has it)",
                         fmt_value(bound)
                     ),
