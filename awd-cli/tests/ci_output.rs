@@ -4,15 +4,14 @@
 //! comparisons tagged by `status`. (The JUnit file is validated against its
 //! XSD, and summary.json against its JSON Schema, in python/tests/test_ci_output.py.)
 
+mod awd_bin;
 #[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-use common::{Scratch, repo_root};
-
-const AWD: &str = env!("CARGO_BIN_EXE_awd");
+use awd_bin::awd;
+use common::Scratch;
 
 /// A 2 s straight run at 15 m/s: every model completes it, quickly.
 const SHORT: &str = "name = \"short\"\ndescription = \"2 s straight\"\nduration_s = 2.0\n\
@@ -21,14 +20,6 @@ output_rate_hz = 10.0\ncontrol_rate_hz = 100.0\n[initial]\nspeed_mps = 15.0\n\
 
 /// The metric the perturbation test moves.
 const METRIC: &str = "-/symbolic/final_speed_mps";
-
-fn awd(args: &[&str]) -> Output {
-    Command::new(AWD)
-        .args(args)
-        .current_dir(repo_root())
-        .output()
-        .expect("run awd")
-}
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()

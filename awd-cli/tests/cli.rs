@@ -1,36 +1,14 @@
 //! The `awd` binary: bad input is refused with the file named and nothing
 //! written; the model-backed subcommands keep their JSON contract.
 
+mod awd_bin;
 #[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-use common::{Scratch, fixture, repo_root};
-
-const AWD: &str = env!("CARGO_BIN_EXE_awd");
-
-/// Run `awd` from the repository root.
-fn awd(args: &[&str]) -> Output {
-    Command::new(AWD)
-        .args(args)
-        .current_dir(repo_root())
-        .output()
-        .expect("run awd")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn path_str(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
-}
+use awd_bin::{awd, path_str, stderr, stdout};
+use common::{Scratch, fixture};
 
 /// A copy of the default vehicle with one line replaced.
 fn broken_vehicle(dir: &Path, from: &str, to: &str) -> std::path::PathBuf {

@@ -1,31 +1,12 @@
 //! The `awd` exit codes (0 ok, 1 bad input, 2 usage, 3 a run failed) and
 //! negative numbers as option values (issue 9, item 5).
 
+mod awd_bin;
 #[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
-use std::path::Path;
-use std::process::{Command, Output};
-
-use common::{Scratch, fixture, repo_root};
-
-const AWD: &str = env!("CARGO_BIN_EXE_awd");
-
-fn awd(args: &[&str]) -> Output {
-    Command::new(AWD)
-        .args(args)
-        .current_dir(repo_root())
-        .output()
-        .expect("run awd")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn path_str(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
-}
+use awd_bin::{awd, path_str, stderr};
+use common::{Scratch, fixture};
 
 /// Reference: the documented table. Bug caught: codes changed or undocumented.
 #[test]

@@ -1,22 +1,12 @@
 //! `awd fmu` from the command line: an FMU written, bad input refused with
 //! exit code 1 and the rule (the FMU itself: python/tests/test_fmu.py).
 
+mod awd_bin;
 #[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
-use std::process::{Command, Output};
-
-use common::{Scratch, repo_root};
-
-const AWD: &str = env!("CARGO_BIN_EXE_awd");
-
-fn awd(args: &[&str]) -> Output {
-    Command::new(AWD)
-        .args(args)
-        .current_dir(repo_root())
-        .output()
-        .expect("run awd")
-}
+use awd_bin::awd;
+use common::Scratch;
 
 /// Reference: the FMI 3.0 archive layout (a zip with modelDescription.xml,
 /// binaries/x86_64-linux/<modelIdentifier>.so, resources/). Bug caught: the

@@ -2,24 +2,16 @@
 //! its name, the summary names the model that ran, and the older flags are
 //! the catalogue models they stand for, to the byte.
 
+mod awd_bin;
 #[path = "../../compare/tests/common/mod.rs"]
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-use common::{Scratch, fixture, repo_root};
+use awd_bin::awd;
+use common::{Scratch, fixture};
 use compare::ModelId;
-
-const AWD: &str = env!("CARGO_BIN_EXE_awd");
-
-fn awd(args: &[&str]) -> Output {
-    Command::new(AWD)
-        .args(args)
-        .current_dir(repo_root())
-        .output()
-        .expect("run awd")
-}
 
 /// The minor steering-torque test cut to 0.3 s (enough for every model to
 /// build, settle its cruise torque and take 300 control steps).
