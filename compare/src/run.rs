@@ -14,6 +14,7 @@ use crate::plant::controller::Controller;
 use crate::plant::controls::Controls;
 use crate::plant::{Plant, RunFailure, Status};
 use crate::scenario::manoeuvre::Manoeuvre;
+use crate::signals::SignalInfo;
 
 /// Status word of a run that reached the end of the manoeuvre.
 pub const STATUS_OK: &str = Status::Ok.word();
@@ -58,8 +59,9 @@ pub struct Sample {
 pub struct RunResult {
     /// Samples at the output rate, up to the end or the last tick before a failure.
     pub samples: Vec<Sample>,
-    /// Names of the plant's own signals beyond the common observation.
-    pub extra_columns: Vec<String>,
+    /// The plant's own signals beyond the common observation (name, unit,
+    /// meaning), in the order of each row of `extras`.
+    pub extra_columns: Vec<SignalInfo>,
     /// Values of those signals, one row per sample (empty without them).
     pub extras: Vec<Vec<f64>>,
     /// Where the parts were, one per sample (empty for a plant that cannot
@@ -291,11 +293,7 @@ where
     }
     let wall_time_s = started.elapsed().as_secs_f64();
     RunResult {
-        extra_columns: plant
-            .extra_columns()
-            .into_iter()
-            .map(String::from)
-            .collect(),
+        extra_columns: plant.extra_columns(),
         extras,
         samples,
         scenes,

@@ -115,26 +115,14 @@ pub fn compare_models(
 }
 
 /// The time series of a run as named columns, the names and values of
-/// `timeseries.csv` (its own CSV, read back: shortest round-trip numbers,
-/// so exact; an empty cell is NaN).
+/// `timeseries.csv` ([`crate::report::timeseries::columns`]; an empty cell
+/// is NaN).
 pub fn columns(result: &RunResult) -> Vec<(String, Vec<f64>)> {
-    let text = crate::report::output::timeseries_csv_with_extras(
-        &result.samples,
-        None,
-        &result.extra_columns,
-        &result.extras,
-    );
-    let mut lines = text.lines();
-    let mut cols: Vec<(String, Vec<f64>)> = lines
-        .next()
-        .unwrap_or_default()
-        .split(',')
-        .map(|h| (h.to_string(), Vec::with_capacity(result.samples.len())))
-        .collect();
-    for line in lines {
-        for (cell, (_, v)) in line.split(',').zip(cols.iter_mut()) {
-            v.push(cell.parse().unwrap_or(f64::NAN));
-        }
-    }
-    cols
+    crate::report::timeseries::columns(&result.samples, None, &result.extra_columns, &result.extras)
+        .into_iter()
+        .map(|c| {
+            let values = c.cells.iter().map(|x| x.unwrap_or(f64::NAN)).collect();
+            (c.info.name.to_string(), values)
+        })
+        .collect()
 }

@@ -8,10 +8,12 @@ use std::path::Path;
 
 use common::{Scratch, fixture};
 use compare::analysis::comparison::compare;
+use compare::plant::multibody_plant::{EXTRA_SIGNALS, MultibodyPlant};
 use compare::report::mcap_log::{
     ERRORS_TOPIC, ErrorLog, MESSAGE_ENCODING, McapLogError, ModelLog, SCHEMA_ENCODING, mcap_bytes,
     write_mcap,
 };
+use compare::signals::{INPUT_SIGNALS, Part, SIGNALS};
 use compare::symbolic_plant;
 use compare::{Manoeuvre, Sample, run};
 use serde_json::Value;
@@ -51,12 +53,16 @@ fn a_log_reads_back_with_channels_counts_and_values() {
                 samples: &a,
                 scenes: &[],
                 shapes: &[],
+                extra_columns: &[],
+                extras: &[],
             },
             ModelLog {
                 model: "other",
                 samples: &b,
                 scenes: &[],
                 shapes: &[],
+                extra_columns: &[],
+                extras: &[],
             },
         ],
         &[ErrorLog {
@@ -129,6 +135,8 @@ fn logs_are_deterministic_and_names_are_checked() {
             samples: &a,
             scenes: &[],
             shapes: &[],
+            extra_columns: &[],
+            extras: &[],
         }],
         &[],
         p,
@@ -140,6 +148,8 @@ fn logs_are_deterministic_and_names_are_checked() {
             samples: &a,
             scenes: &[],
             shapes: &[],
+            extra_columns: &[],
+            extras: &[],
         }],
         &[],
         p,
@@ -159,6 +169,8 @@ fn logs_are_deterministic_and_names_are_checked() {
                 samples: &a,
                 scenes: &[],
                 shapes: &[],
+                extra_columns: &[],
+                extras: &[],
             }],
             &[],
             p
@@ -174,10 +186,96 @@ fn logs_are_deterministic_and_names_are_checked() {
                 samples: &neg,
                 scenes: &[],
                 shapes: &[],
+                extra_columns: &[],
+                extras: &[],
             }],
             &[],
             p
         ),
         Err(McapLogError::BadTime { .. })
     ));
+}
+
+/// A 1 s steering pulse on the full multibody machine: its own signals
+/// beside the common ones.
+fn multibody_run() -> compare::RunResult {
+    let text = "name = \"pulse\"\ndescription = \"d\"\nduration_s = 1.0\noutput_rate_hz = 20.0\ncontrol_rate_hz = 100.0\n\
+                [initial]\nspeed_mps = 15.0\n[inputs]\ntau_steer = { kind = \"pulse\", t0_s = 0.2, width_s = 0.3, amplitude = -1.0 }\n\
+                [rider.speed]\ntarget = { kind = \"constant\", value = 15.0 }\n";
+    let m = Manoeuvre::from_toml_str(text, Path::new("pulse.toml")).unwrap();
+    let v = vehicle::Vehicle::from_file(fixture("vehicles/paper_awd.toml")).unwrap();
+    let mut plant = MultibodyPlant::for_manoeuvre(&v, &multibody::Config::default(), &m).unwrap();
+    let r = run::run(&mut plant, &m, v.drive.front_split);
+    assert!(r.is_ok(), "{:?}", r.failure);
+    r
+}
+
+/// Reference: the signal tables (`compare::signals::SIGNALS`,
+/// `INPUT_SIGNALS`, the multibody plant's `EXTRA_SIGNALS`) and the run's
+/// own numbers. Every signal of every table is in the log under its name
+/// (a wheel's without its prefix, under `rear`/`front`), its schema says its
+/// unit, and its value is the run's. Bug caught: a channel's field list
+/// written by hand drifting from the CSV's, a signal logged under the other
+/// wheel, the plant's own signals missing from the log.
+#[test]
+fn every_signal_of_the_tables_is_logged_under_its_name_with_its_value() {
+    let r = multibody_run();
+    let k = 10;
+    let (s, extras) = (&r.samples[k], &r.extras[k]);
+    let dir = Scratch::new("mcap-signals");
+    let path = dir.path().join("run.mcap");
+    let bytes = mcap_bytes(&[ModelLog::of_run("multibody", &r)], &[], &path).unwrap();
+    let mut at_k: BTreeMap<String, (Value, Value)> = BTreeMap::new();
+    let mut seen: BTreeMap<String, usize> = BTreeMap::new();
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        if m.channel.message_encoding != MESSAGE_ENCODING {
+            continue; // the 3D scene, on protobuf schemas
+        }
+        let n = seen.entry(m.channel.topic.clone()).or_insert(0);
+        if *n == k {
+            let schema: Value =
+                serde_json::from_slice(&m.channel.schema.as_ref().unwrap().data).unwrap();
+            let msg: Value = serde_json::from_slice(&m.data).unwrap();
+            at_k.insert(m.channel.topic.clone(), (schema, msg));
+        }
+        *n += 1;
+    }
+    assert_eq!(seen["/multibody/extras"], r.samples.len());
+    let field = |topic: &str, wheel: Option<&str>, name: &str| {
+        let (schema, msg) = &at_k[topic];
+        let (props, msg) = match wheel {
+            Some(w) => (&schema["properties"][w]["properties"], &msg[w]),
+            None => (&schema["properties"], msg),
+        };
+        let description = props[name]["description"]
+            .as_str()
+            .unwrap_or("")
+            .to_string();
+        (description, msg[name].as_f64())
+    };
+    for sig in &SIGNALS {
+        let (topic, wheel) = match sig.part {
+            Part::Machine => ("/multibody/states", None),
+            Part::Rear => ("/multibody/tire_forces", Some("rear")),
+            Part::Front => ("/multibody/tire_forces", Some("front")),
+        };
+        let (d, x) = field(topic, wheel, sig.short_name());
+        assert!(d.ends_with(&format!("[{}]", sig.unit)), "{}: {d}", sig.name);
+        assert_eq!(x, Some((sig.get)(&s.observation)), "{}", sig.name);
+    }
+    for sig in &INPUT_SIGNALS {
+        let (d, x) = field("/multibody/inputs", None, sig.name);
+        assert!(d.ends_with(&format!("[{}]", sig.unit)), "{}: {d}", sig.name);
+        assert_eq!(x, Some((sig.get)(&s.inputs)), "{}", sig.name);
+    }
+    assert_eq!(r.extra_columns.len(), EXTRA_SIGNALS.len());
+    for (i, sig) in EXTRA_SIGNALS.iter().enumerate() {
+        assert_eq!(r.extra_columns[i], sig.info());
+        let (d, x) = field("/multibody/extras", None, sig.name);
+        assert!(d.ends_with(&format!("[{}]", sig.unit)), "{}: {d}", sig.name);
+        assert_eq!(x, Some(extras[i]), "{}", sig.name);
+    }
+    // A planted fault the check must see: the front's fz logged as the rear's.
+    assert_ne!(s.observation.front.fz, s.observation.rear.fz);
 }

@@ -64,12 +64,7 @@ fn runs() -> Vec<(&'static str, RunResult)> {
 
 fn logs<'a>(runs: &'a [(&'static str, RunResult)]) -> Vec<ModelLog<'a>> {
     runs.iter()
-        .map(|(name, r)| ModelLog {
-            model: name,
-            samples: &r.samples,
-            scenes: &r.scenes,
-            shapes: &r.shapes,
-        })
+        .map(|(name, r)| ModelLog::of_run(name, r))
         .collect()
 }
 
@@ -245,7 +240,8 @@ fn transforms_contacts_and_arrows_equal_the_run() {
                         .extra_columns
                         .iter()
                         .position(|c| {
-                            c.ends_with("fz_radial_n") && c.starts_with(["rear", "front"][k])
+                            c.name.ends_with("fz_radial_n")
+                                && c.name.starts_with(["rear", "front"][k])
                         })
                         .unwrap();
                     extra[i]

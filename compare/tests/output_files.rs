@@ -8,7 +8,9 @@ use compare::report::output::{
     self, BALANCE_COLUMNS, OutputError, SUMMARY_FILE, TIMESERIES_FILE, timeseries_csv,
     timeseries_header,
 };
+use compare::report::timeseries;
 use compare::run::Sample;
+use compare::signals::SignalInfo;
 use symbolic::balance::Balance;
 
 /// The columns every consumer relies on, in order.
@@ -243,4 +245,63 @@ fn json_is_written_atomically_and_parses_back() {
         serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
     assert_eq!(back, v);
     assert_eq!(Scratch::entries(s.path()), vec![SUMMARY_FILE.to_string()]);
+}
+
+/// Reference: `timeseries.csv` itself, parsed back (shortest round-trip
+/// numbers, so exact). The columns Python returns are built from the signal
+/// tables, not by reading the CSV; they must hold the CSV's names in its
+/// order and its cells bit for bit (an empty cell a missing value), with
+/// balances and a plant's own signals, a short row and a NaN among them.
+/// Bug caught: Python's columns and the CSV drifting apart.
+#[test]
+fn the_columns_are_the_csv_cell_for_cell() {
+    let samples = [sample(0.0, 0.5), sample(0.01, f64::NAN), sample(0.02, -3.0)];
+    let b = [
+        Some(Balance {
+            force_n: 0.5,
+            moment_nm: 0.25,
+            power_w: -0.125,
+        }),
+        None,
+        Some(Balance {
+            force_n: 1.0 / 3.0,
+            moment_nm: 0.0,
+            power_w: 1e-300,
+        }),
+    ];
+    let extra = [
+        SignalInfo {
+            name: "a_m",
+            unit: "m",
+            description: "a",
+        },
+        SignalInfo {
+            name: "b_rad",
+            unit: "rad",
+            description: "b",
+        },
+    ];
+    let rows = vec![vec![1.5, 2.5], vec![0.1], vec![f64::NAN, -0.0]];
+    let cols = timeseries::columns(&samples, Some(&b), &extra, &rows);
+    let csv = output::timeseries_csv_with_extras(&samples, Some(&b), &extra, &rows);
+    let mut lines = csv.lines();
+    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let mine: Vec<&str> = cols.iter().map(|c| c.info.name).collect();
+    assert_eq!(names, mine);
+    assert_eq!(&names[names.len() - 2..], ["a_m", "b_rad"]);
+    let mut n = 0;
+    for (i, line) in lines.enumerate() {
+        for (cell, c) in line.split(',').zip(&cols) {
+            let back: Option<f64> = (!cell.is_empty()).then(|| cell.parse().unwrap());
+            assert_eq!(
+                back.map(f64::to_bits),
+                c.cells[i].map(f64::to_bits),
+                "{} row {i}",
+                c.info.name
+            );
+            n += 1;
+        }
+    }
+    assert_eq!(n, 3 * cols.len());
+    assert_eq!(cols.last().unwrap().cells[1], None, "short row: empty cell");
 }

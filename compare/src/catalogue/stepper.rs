@@ -153,7 +153,7 @@ impl StepPlant {
 
     /// The plant's own signals beyond the observation: names (with units)
     /// and values now.
-    pub fn extras(&self) -> (Vec<&'static str>, Vec<f64>) {
+    pub fn extras(&self) -> (Vec<crate::signals::SignalInfo>, Vec<f64>) {
         (self.plant.extra_columns(), self.plant.extra_signals())
     }
 

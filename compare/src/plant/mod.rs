@@ -4,7 +4,8 @@
 //! the multibody machine's own cruising torque ([`multibody_cruise`]),
 //! the inputs of one control tick ([`controls`]) and the [`controller::Controller`]
 //! trait those and a user's own controller implement.
-//! May use `scenario` (the running start), `symbolic`, `multibody`.
+//! May use `scenario` (the running start), `signals` (the plants' own
+//! signal tables), `symbolic`, `multibody`.
 
 pub mod controller;
 pub mod controls;
@@ -14,6 +15,7 @@ pub mod symbolic_plant;
 
 pub use crate::observation::{Observation, WheelSignals};
 use crate::scenario::distribution::Calibration;
+use crate::signals::SignalInfo;
 use interface::{BodyShape, Scene};
 use symbolic::State;
 
@@ -47,9 +49,9 @@ pub trait Plant {
         None
     }
 
-    /// Names of the plant's own signals beyond the common observation
-    /// (with units in the name, e.g. `fork_travel_m`).
-    fn extra_columns(&self) -> Vec<&'static str> {
+    /// The plant's own signals beyond the common observation: name (with
+    /// its unit as a suffix, e.g. `fork_travel_m`), unit and meaning.
+    fn extra_columns(&self) -> Vec<SignalInfo> {
         Vec::new()
     }
 

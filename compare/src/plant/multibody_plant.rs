@@ -2,6 +2,7 @@
 //! own beside them as extra columns, its failures as run failures.
 
 use crate::observation::Observation;
+use crate::signals::{self, Part, Signal, SignalInfo, s, w};
 use vehicle::Vehicle;
 
 use crate::plant::multibody_cruise::{CRUISE_BUDGET_S, cruise_torque_of};
@@ -11,25 +12,120 @@ use crate::scenario::manoeuvre::{Initial, Manoeuvre, road_of};
 
 /// The multibody's own signals in `timeseries.csv`, after the common columns:
 /// pitch, heave, suspension travel, dynamic radial loads, tire deflections,
-/// contact positions (paper axes, inertial) and the road friction under each tire.
-pub const EXTRA_COLUMNS: [&str; 17] = [
-    "pitch_rad",
-    "pitch_rate_radps",
-    "height_m",
-    "fork_travel_m",
-    "swingarm_travel_m",
-    "rear_fz_radial_n",
-    "front_fz_radial_n",
-    "rear_deflection_m",
-    "front_deflection_m",
-    "rear_contact_x_m",
-    "rear_contact_y_m",
-    "rear_contact_z_m",
-    "front_contact_x_m",
-    "front_contact_y_m",
-    "front_contact_z_m",
-    "rear_mu",
-    "front_mu",
+/// contact positions (paper axes, inertial) and the road friction under each
+/// tire. Names, units, meanings and accessors in one table.
+pub const EXTRA_SIGNALS: [Signal<multibody::Observation>; 17] = [
+    s(
+        "pitch_rad",
+        "rad",
+        "pitch μ of the main frame, nose up",
+        |o| o.pitch,
+    ),
+    s("pitch_rate_radps", "rad/s", "pitch rate μ̇", |o| {
+        o.pitch_rate
+    }),
+    s(
+        "height_m",
+        "m",
+        "height of Gr above the ground plane",
+        |o| o.height,
+    ),
+    s(
+        "fork_travel_m",
+        "m",
+        "fork compression from full extension",
+        |o| o.fork_travel,
+    ),
+    s(
+        "swingarm_travel_m",
+        "m",
+        "swingarm compression at the wheel from full extension",
+        |o| o.swingarm_travel,
+    ),
+    w(
+        Part::Rear,
+        "rear_fz_radial_n",
+        "N",
+        "rear radial spring-damper force",
+        |o| o.rear.fz_radial,
+    ),
+    w(
+        Part::Front,
+        "front_fz_radial_n",
+        "N",
+        "front radial spring-damper force",
+        |o| o.front.fz_radial,
+    ),
+    w(
+        Part::Rear,
+        "rear_deflection_m",
+        "m",
+        "rear radial tire deflection",
+        |o| o.rear.deflection,
+    ),
+    w(
+        Part::Front,
+        "front_deflection_m",
+        "m",
+        "front radial tire deflection",
+        |o| o.front.deflection,
+    ),
+    w(
+        Part::Rear,
+        "rear_contact_x_m",
+        "m",
+        "rear contact point, inertial x",
+        |o| o.common.rear.contact[0],
+    ),
+    w(
+        Part::Rear,
+        "rear_contact_y_m",
+        "m",
+        "rear contact point, inertial y",
+        |o| o.common.rear.contact[1],
+    ),
+    w(
+        Part::Rear,
+        "rear_contact_z_m",
+        "m",
+        "rear contact point, inertial z (down)",
+        |o| o.rear.contact_z,
+    ),
+    w(
+        Part::Front,
+        "front_contact_x_m",
+        "m",
+        "front contact point, inertial x",
+        |o| o.common.front.contact[0],
+    ),
+    w(
+        Part::Front,
+        "front_contact_y_m",
+        "m",
+        "front contact point, inertial y",
+        |o| o.common.front.contact[1],
+    ),
+    w(
+        Part::Front,
+        "front_contact_z_m",
+        "m",
+        "front contact point, inertial z (down)",
+        |o| o.front.contact_z,
+    ),
+    w(
+        Part::Rear,
+        "rear_mu",
+        "-",
+        "road friction λμ under the rear tire",
+        |o| o.common.rear.mu,
+    ),
+    w(
+        Part::Front,
+        "front_mu",
+        "-",
+        "road friction λμ under the front tire",
+        |o| o.common.front.mu,
+    ),
 ];
 
 /// Why a multibody plant could not be set up.
@@ -133,33 +229,12 @@ impl Plant for MultibodyPlant {
         self.machine.advance(inputs, dt).map_err(RunFailure::from)
     }
 
-    fn extra_columns(&self) -> Vec<&'static str> {
-        EXTRA_COLUMNS.to_vec()
+    fn extra_columns(&self) -> Vec<SignalInfo> {
+        signals::infos(&EXTRA_SIGNALS)
     }
 
     fn extra_signals(&self) -> Vec<f64> {
-        let o = self.machine.observe();
-        let (r, f) = (&o.rear, &o.front);
-        let (rc, fc) = (&o.common.rear, &o.common.front);
-        vec![
-            o.pitch,
-            o.pitch_rate,
-            o.height,
-            o.fork_travel,
-            o.swingarm_travel,
-            r.fz_radial,
-            f.fz_radial,
-            r.deflection,
-            f.deflection,
-            rc.contact[0],
-            rc.contact[1],
-            r.contact_z,
-            fc.contact[0],
-            fc.contact[1],
-            f.contact_z,
-            rc.mu,
-            fc.mu,
-        ]
+        signals::values(&EXTRA_SIGNALS, &self.machine.observe())
     }
 
     fn controller_calibration(&self) -> Option<Calibration> {

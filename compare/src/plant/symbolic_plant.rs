@@ -12,17 +12,54 @@ use crate::observation::Observation;
 use crate::plant::{Plant, RunFailure};
 use crate::scenario::distribution::Calibration;
 use crate::scenario::manoeuvre::{Initial, Manoeuvre, friction_of};
+use crate::signals::{self, Part, Signal, SignalInfo, w};
 
 /// The symbolic plant's own signals in `timeseries.csv` on a road with
 /// friction patches (named as the multibody's): contact positions (paper
 /// axes, inertial) and the road friction under each tire.
-pub const ROAD_COLUMNS: [&str; 6] = [
-    "rear_contact_x_m",
-    "rear_contact_y_m",
-    "front_contact_x_m",
-    "front_contact_y_m",
-    "rear_mu",
-    "front_mu",
+pub const ROAD_SIGNALS: [Signal; 6] = [
+    w(
+        Part::Rear,
+        "rear_contact_x_m",
+        "m",
+        "rear contact point, inertial x",
+        |o| o.rear.contact[0],
+    ),
+    w(
+        Part::Rear,
+        "rear_contact_y_m",
+        "m",
+        "rear contact point, inertial y",
+        |o| o.rear.contact[1],
+    ),
+    w(
+        Part::Front,
+        "front_contact_x_m",
+        "m",
+        "front contact point, inertial x",
+        |o| o.front.contact[0],
+    ),
+    w(
+        Part::Front,
+        "front_contact_y_m",
+        "m",
+        "front contact point, inertial y",
+        |o| o.front.contact[1],
+    ),
+    w(
+        Part::Rear,
+        "rear_mu",
+        "-",
+        "road friction λμ under the rear tire",
+        |o| o.rear.mu,
+    ),
+    w(
+        Part::Front,
+        "front_mu",
+        "-",
+        "road friction λμ under the front tire",
+        |o| o.front.mu,
+    ),
 ];
 
 impl Plant for Simulator<'_> {
@@ -54,9 +91,9 @@ impl Plant for Simulator<'_> {
         Some(Calibration::of_vehicle(self.model().vehicle()))
     }
 
-    fn extra_columns(&self) -> Vec<&'static str> {
+    fn extra_columns(&self) -> Vec<SignalInfo> {
         if self.on_friction_map() {
-            ROAD_COLUMNS.to_vec()
+            signals::infos(&ROAD_SIGNALS)
         } else {
             Vec::new()
         }
@@ -66,16 +103,7 @@ impl Plant for Simulator<'_> {
         if !self.on_friction_map() {
             return Vec::new();
         }
-        let o = Simulator::observe(self);
-        let (r, f) = (&o.rear, &o.front);
-        vec![
-            r.contact[0],
-            r.contact[1],
-            f.contact[0],
-            f.contact[1],
-            r.mu,
-            f.mu,
-        ]
+        signals::values(&ROAD_SIGNALS, &Simulator::observe(self))
     }
 
     fn warnings(&self) -> Vec<String> {

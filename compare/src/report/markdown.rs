@@ -52,12 +52,40 @@ fn cell(s: &str) -> String {
     s.replace('|', "\\|")
 }
 
-/// The report section of one manoeuvre; `prefix` leads the figure links.
+/// One section of a manoeuvre's report: it appends its Markdown to `o`
+/// (nothing when the manoeuvre has nothing for it); `prefix` leads figure links.
+type Section = fn(o: &mut String, summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: &str);
+
+/// The sections of a manoeuvre's report, in order.
+const MANOEUVRE_SECTIONS: [Section; 7] = [
+    heading_section,
+    runs_section,
+    balances_section,
+    paper_section,
+    model_against_model_section,
+    awd_section,
+    figures_section,
+];
+
+/// The report section of one manoeuvre ([`MANOEUVRE_SECTIONS`] in order);
+/// `prefix` leads the figure links.
 pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: &str) -> String {
     let mut o = String::new();
+    for section in MANOEUVRE_SECTIONS {
+        section(&mut o, summary, m, prefix);
+    }
+    o
+}
+
+/// The manoeuvre's name, file, duration and description.
+fn heading_section(o: &mut String, _summary: &SuiteSummary, m: &ManoeuvreSummary, _prefix: &str) {
     let _ = writeln!(o, "## {}\n", m.name);
     let _ = writeln!(o, "File `{}`, {} s.\n", m.file, m.duration_s);
     let _ = writeln!(o, "{}\n", m.description.trim());
+}
+
+/// Every run: status, extremes, final values, slip energy.
+fn runs_section(o: &mut String, _summary: &SuiteSummary, m: &ManoeuvreSummary, _prefix: &str) {
     let _ = writeln!(o, "### Runs\n");
     let _ = writeln!(
         o,
@@ -95,6 +123,10 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
          law's camber thrust pushes along the slip on balance (the sum over both tires is the \
          dissipation). κ: mean path curvature ψ̇/V over the last {CURVATURE_WINDOW_S} s."
     );
+}
+
+/// The Newton–Euler balances of the runs that have them (eqs. 29–31).
+fn balances_section(o: &mut String, _summary: &SuiteSummary, m: &ManoeuvreSummary, _prefix: &str) {
     let with_bal: Vec<(&CaseSummary, BalanceStats)> = m
         .cases
         .iter()
@@ -123,6 +155,10 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
             );
         }
     }
+}
+
+/// Our numbers against the paper's.
+fn paper_section(o: &mut String, _summary: &SuiteSummary, m: &ManoeuvreSummary, _prefix: &str) {
     if !m.paper.is_empty() {
         let _ = writeln!(o, "\n### Against the paper\n");
         let _ = writeln!(o, "| quantity | model | ours | paper | kind |");
@@ -151,6 +187,15 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
              the paper's (ours use the model's own accelerations)."
         );
     }
+}
+
+/// The errors of each model against the reference, and what explains them.
+fn model_against_model_section(
+    o: &mut String,
+    summary: &SuiteSummary,
+    m: &ManoeuvreSummary,
+    _prefix: &str,
+) {
     let _ = writeln!(o, "\n### Model against model\n");
     if m.comparisons.is_empty() {
         let _ = writeln!(
@@ -238,6 +283,10 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
             }
         }
     }
+}
+
+/// The drive-split sweeps' findings.
+fn awd_section(o: &mut String, _summary: &SuiteSummary, m: &ManoeuvreSummary, _prefix: &str) {
     for sw in &m.sweeps {
         let _ = writeln!(
             o,
@@ -277,13 +326,16 @@ pub fn manoeuvre_markdown(summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: 
              the symbolic balances' slip power."
         );
     }
+}
+
+/// The manoeuvre's figures.
+fn figures_section(o: &mut String, _summary: &SuiteSummary, m: &ManoeuvreSummary, prefix: &str) {
     if !m.figures.is_empty() {
         let _ = writeln!(o, "\n### Figures\n");
         for f in &m.figures {
             let _ = writeln!(o, "![{f}]({prefix}{f})\n");
         }
     }
-    o
 }
 
 /// The whole report: an index, the root locus, then every manoeuvre.

@@ -1,6 +1,8 @@
 //! Runs as an MCAP file that Foxglove opens and plots as is: JSON messages
 //! on JSON-schema channels, per model `/<model>/states`, `/<model>/inputs`,
-//! `/<model>/tire_forces`, and `/comparison/errors` when runs are compared;
+//! `/<model>/tire_forces`, `/<model>/extras` (the plant's own signals, when
+//! it has any), all from the signal tables ([`crate::signals`]), and
+//! `/comparison/errors` when runs are compared;
 //! and the 3D scene of every model that has one on Foxglove's well-known
 //! protobuf schemas, `/<model>/tf` and `/<model>/scene` ([`mcap_scene`]).
 //! Every message's log (and publish) time is its sample time in
@@ -10,7 +12,7 @@ use std::collections::BTreeMap;
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
-use crate::observation::WheelSignals;
+use crate::signals::{self, INPUT_SIGNALS, Part, Signal, SignalInfo};
 use foxglove::Encode;
 use interface::{BodyShape, Scene};
 use serde_json::{Map, Value, json};
@@ -18,7 +20,7 @@ use serde_json::{Map, Value, json};
 use crate::analysis::comparison::ErrorPoint;
 use crate::report::mcap_scene::{self, PathPieces, SCENE_SUFFIX, TF_SUFFIX};
 use crate::report::output::{self, OutputError};
-use crate::run::Sample;
+use crate::run::{RunResult, Sample};
 
 /// Schema encoding of every channel.
 pub const SCHEMA_ENCODING: &str = "jsonschema";
@@ -32,6 +34,9 @@ pub const STATES_SUFFIX: &str = "states";
 pub const INPUTS_SUFFIX: &str = "inputs";
 /// Suffix of the tire forces topic.
 pub const TIRE_FORCES_SUFFIX: &str = "tire_forces";
+/// Suffix of the topic of a plant's own signals (the multibody machine's
+/// pitch, suspension travel, tire deflections …).
+pub const EXTRAS_SUFFIX: &str = "extras";
 /// Nanoseconds per second [ns/s].
 const NS_PER_S: f64 = 1.0e9;
 
@@ -73,6 +78,24 @@ pub struct ModelLog<'a> {
     pub scenes: &'a [Scene],
     /// What its parts look like.
     pub shapes: &'a [BodyShape],
+    /// The plant's own signals (empty: no `/<model>/extras` channel).
+    pub extra_columns: &'a [SignalInfo],
+    /// Their values, one row per sample.
+    pub extras: &'a [Vec<f64>],
+}
+
+impl<'a> ModelLog<'a> {
+    /// The log of `run` under the name `model`.
+    pub fn of_run(model: &'a str, run: &'a RunResult) -> Self {
+        Self {
+            model,
+            samples: &run.samples,
+            scenes: &run.scenes,
+            shapes: &run.shapes,
+            extra_columns: &run.extra_columns,
+            extras: &run.extras,
+        }
+    }
 }
 
 /// One comparison's errors to log.
@@ -89,78 +112,69 @@ pub struct ErrorLog<'a> {
 /// A message field: name, description with unit, reader.
 type Field<T> = (&'static str, &'static str, fn(&T) -> f64);
 
-/// Fields of `/<model>/states`.
-const STATE_FIELDS: &[Field<Sample>] = &[
+/// Fields of `/<model>/states` besides the machine's signals of the table:
+/// the time, and roll and steer in degrees for plotting (degrees at the edge).
+const STATE_EDGE_FIELDS: &[Field<Sample>] = &[
     ("t_s", "time [s]", |s| s.t_s),
-    ("x_m", "position of A, inertial x [m]", |s| s.observation.x),
-    ("y_m", "position of A, inertial y [m]", |s| s.observation.y),
-    ("yaw_rad", "yaw ψ [rad]", |s| s.observation.yaw),
-    ("roll_rad", "roll φ, > 0 leaning right [rad]", |s| {
-        s.observation.roll
-    }),
-    ("steer_rad", "steer δ, > 0 turning right [rad]", |s| {
-        s.observation.steer
-    }),
     ("roll_deg", "roll φ [deg]", |s| {
         s.observation.roll.to_degrees()
     }),
     ("steer_deg", "steer δ [deg]", |s| {
         s.observation.steer.to_degrees()
     }),
-    ("speed_mps", "horizontal speed of A [m/s]", |s| {
-        s.observation.speed
-    }),
-    ("u_mps", "forward velocity of A in Σ1 [m/s]", |s| {
-        s.observation.u
-    }),
-    ("v_mps", "lateral velocity of A in Σ1 [m/s]", |s| {
-        s.observation.v
-    }),
-    ("yaw_rate_radps", "yaw rate ψ̇ [rad/s]", |s| {
-        s.observation.yaw_rate
-    }),
-    ("roll_rate_radps", "roll rate φ̇ [rad/s]", |s| {
-        s.observation.roll_rate
-    }),
-    ("steer_rate_radps", "steer rate δ̇ [rad/s]", |s| {
-        s.observation.steer_rate
-    }),
-    ("drive_power_w", "power of the drive torques [W]", |s| {
-        s.observation.drive_power
-    }),
 ];
 
-/// Fields of `/<model>/inputs`.
-const INPUT_FIELDS: &[Field<Sample>] = &[
-    ("t_s", "time [s]", |s| s.t_s),
-    (
-        "tau_steer_nm",
-        "steering torque τ, > 0 steering right [N m]",
-        |s| s.inputs.tau_steer,
-    ),
-    ("tau_rear_nm", "rear drive torque τwr [N m]", |s| {
-        s.inputs.tau_rear
-    }),
-    ("tau_front_nm", "front drive torque τwf [N m]", |s| {
-        s.inputs.tau_front
-    }),
-];
+/// A field's description with its unit, `meaning [unit]`.
+fn described(description: &str, unit: &str) -> String {
+    format!("{description} [{unit}]")
+}
 
-/// Fields of each wheel in `/<model>/tire_forces`.
-const WHEEL_FIELDS: &[Field<WheelSignals>] = &[
-    ("fx_n", "longitudinal force X [N]", |w| w.fx),
-    ("fy_n", "lateral force Y [N]", |w| w.fy),
-    ("fz_n", "vertical load Z [N]", |w| w.fz),
-    ("mx_nm", "overturning moment Mx [N m]", |w| w.mx),
-    ("mz_nm", "aligning moment Mz [N m]", |w| w.mz),
-    ("lambda", "practical longitudinal slip λ [-]", |w| w.lambda),
-    ("alpha_rad", "slip angle α [rad]", |w| w.alpha),
-    ("camber_rad", "camber φ* [rad]", |w| w.camber),
-    ("sigma", "theoretical slip σ [-]", |w| w.sigma),
-    ("spin_rate_radps", "wheel spin rate θ̇ [rad/s]", |w| {
-        w.spin_rate
-    }),
-];
+/// A JSON-schema property of a numeric field.
+fn number_property(description: &str) -> Value {
+    json!({ "type": ["number", "null"], "description": description })
+}
+
+/// The properties of `/<model>/states`: [`STATE_EDGE_FIELDS`] and the
+/// machine's signals of [`SIGNALS`] ([`Part::Machine`]).
+fn state_properties() -> Map<String, Value> {
+    let mut p = number_properties(STATE_EDGE_FIELDS);
+    for sig in signals::of_part(Part::Machine) {
+        p.insert(
+            sig.name.to_string(),
+            number_property(&described(sig.description, sig.unit)),
+        );
+    }
+    p
+}
+
+/// The properties of one wheel in `/<model>/tire_forces`: the rear wheel's
+/// signals of [`SIGNALS`] without their prefix (the front's are the same).
+fn wheel_properties() -> Map<String, Value> {
+    signals::of_part(Part::Rear)
+        .map(|sig| {
+            let meaning = sig
+                .description
+                .strip_prefix("rear ")
+                .unwrap_or(sig.description);
+            (
+                sig.short_name().to_string(),
+                number_property(&described(meaning, sig.unit)),
+            )
+        })
+        .collect()
+}
+
+/// The properties of `/<model>/inputs`: the time and [`INPUT_SIGNALS`].
+fn input_properties() -> Map<String, Value> {
+    let mut p = number_properties(&STATE_EDGE_FIELDS[..1]);
+    for sig in &INPUT_SIGNALS {
+        p.insert(
+            sig.name.to_string(),
+            number_property(&described(sig.description, sig.unit)),
+        );
+    }
+    p
+}
 
 /// Fields of `/comparison/errors` (besides the model names).
 const ERROR_FIELDS: &[Field<ErrorPoint>] = &[
@@ -196,12 +210,7 @@ const ERROR_FIELDS: &[Field<ErrorPoint>] = &[
 fn number_properties<T>(fields: &[Field<T>]) -> Map<String, Value> {
     fields
         .iter()
-        .map(|(name, desc, _)| {
-            (
-                name.to_string(),
-                json!({ "type": ["number", "null"], "description": desc }),
-            )
-        })
+        .map(|(name, desc, _)| (name.to_string(), number_property(desc)))
         .collect()
 }
 
@@ -245,7 +254,7 @@ pub fn log_time(topic: &str, t_s: f64) -> Result<u64, McapLogError> {
 /// The plot channels of one model, in the order [`plot_messages`] gives
 /// their messages: topic suffix, schema name, JSON schema.
 pub fn plot_channels() -> [(&'static str, &'static str, Value); 3] {
-    let wheel = object_schema("awd.Wheel", number_properties(WHEEL_FIELDS));
+    let wheel = object_schema("awd.Wheel", wheel_properties());
     let mut tire_props = Map::new();
     tire_props.insert(
         "t_s".to_string(),
@@ -257,12 +266,12 @@ pub fn plot_channels() -> [(&'static str, &'static str, Value); 3] {
         (
             STATES_SUFFIX,
             "awd.States",
-            object_schema("awd.States", number_properties(STATE_FIELDS)),
+            object_schema("awd.States", state_properties()),
         ),
         (
             INPUTS_SUFFIX,
             "awd.Inputs",
-            object_schema("awd.Inputs", number_properties(INPUT_FIELDS)),
+            object_schema("awd.Inputs", input_properties()),
         ),
         (
             TIRE_FORCES_SUFFIX,
@@ -272,19 +281,63 @@ pub fn plot_channels() -> [(&'static str, &'static str, Value); 3] {
     ]
 }
 
+/// The signals of `part` in `x` as JSON fields, without the part's prefix
+/// when `short` (non-finite numbers are null).
+fn signal_numbers<T>(
+    table: impl Iterator<Item = &'static Signal<T>>,
+    x: &T,
+    short: bool,
+    into: &mut Map<String, Value>,
+) where
+    T: 'static,
+{
+    for sig in table {
+        let name = if short { sig.short_name() } else { sig.name };
+        into.insert(name.to_string(), Value::from((sig.get)(x)));
+    }
+}
+
 /// The plot messages of one sample, in [`plot_channels`] order.
 pub fn plot_messages(s: &Sample) -> [Map<String, Value>; 3] {
+    let mut states = numbers(STATE_EDGE_FIELDS, s);
+    signal_numbers(
+        signals::of_part(Part::Machine),
+        &s.observation,
+        false,
+        &mut states,
+    );
+    let mut inputs = numbers(&STATE_EDGE_FIELDS[..1], s);
+    signal_numbers(INPUT_SIGNALS.iter(), &s.inputs, false, &mut inputs);
     let mut tires = Map::new();
     tires.insert("t_s".to_string(), Value::from(s.t_s));
-    tires.insert(
-        "rear".to_string(),
-        Value::Object(numbers(WHEEL_FIELDS, &s.observation.rear)),
-    );
-    tires.insert(
-        "front".to_string(),
-        Value::Object(numbers(WHEEL_FIELDS, &s.observation.front)),
-    );
-    [numbers(STATE_FIELDS, s), numbers(INPUT_FIELDS, s), tires]
+    for (part, key) in [(Part::Rear, "rear"), (Part::Front, "front")] {
+        let mut wheel = Map::new();
+        signal_numbers(signals::of_part(part), &s.observation, true, &mut wheel);
+        tires.insert(key.to_string(), Value::Object(wheel));
+    }
+    [states, inputs, tires]
+}
+
+/// The schema of `/<model>/extras`: the time and the plant's own signals.
+fn extras_schema(extra: &[SignalInfo]) -> Value {
+    let mut p = number_properties(&STATE_EDGE_FIELDS[..1]);
+    for c in extra {
+        p.insert(
+            c.name.to_string(),
+            number_property(&described(c.description, c.unit)),
+        );
+    }
+    object_schema("awd.Extras", p)
+}
+
+/// The message of `/<model>/extras` at time `t_s` [s] with `row`'s values.
+fn extras_message(t_s: f64, extra: &[SignalInfo], row: &[f64]) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("t_s".to_string(), Value::from(t_s));
+    for (c, x) in extra.iter().zip(row) {
+        m.insert(c.name.to_string(), Value::from(*x));
+    }
+    m
 }
 
 /// A channel being written: its id and next sequence number.
@@ -456,6 +509,14 @@ pub fn mcap_bytes(
         for s in m.samples {
             for ((ch, topic), body) in channels.iter_mut().zip(plot_messages(s)) {
                 log.message(ch, topic, s.t_s, &body)?;
+            }
+        }
+        if !m.extra_columns.is_empty() {
+            let topic = format!("/{}/{EXTRAS_SUFFIX}", m.model);
+            let mut ch = log.channel(&topic, "awd.Extras", &extras_schema(m.extra_columns))?;
+            for (s, row) in m.samples.iter().zip(m.extras) {
+                let body = extras_message(s.t_s, m.extra_columns, row);
+                log.message(&mut ch, &topic, s.t_s, &body)?;
             }
         }
     }

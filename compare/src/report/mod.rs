@@ -14,6 +14,7 @@ pub mod mcap_scene;
 pub mod output;
 pub mod plan;
 pub mod staging;
+pub mod timeseries;
 pub mod width_report;
 pub mod write;
 

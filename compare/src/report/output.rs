@@ -5,12 +5,12 @@
 //! Numbers are printed with Rust's shortest round-trip formatting, so the
 //! same run gives byte-identical files.
 
-use std::fmt::Write as _;
 use std::fs;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::signals::{self, SIGNALS};
+use crate::report::timeseries;
+use crate::signals::SignalInfo;
 use serde::Serialize;
 use symbolic::balance::Balance;
 
@@ -78,81 +78,26 @@ pub enum OutputError {
     },
 }
 
-/// A CSV column: its header and how to read it from a sample.
-type Column = (&'static str, fn(&Sample) -> f64);
-
-/// The input columns, after the first [`signals::HEAD_LEN`] signals.
-const INPUT_COLUMNS: &[Column] = &[
-    ("tau_steer_nm", |s| s.inputs.tau_steer),
-    ("tau_rear_nm", |s| s.inputs.tau_rear),
-    ("tau_front_nm", |s| s.inputs.tau_front),
+/// Balance column names, appended when balances are given.
+pub const BALANCE_COLUMNS: [&str; 3] = [
+    timeseries::BALANCE_SIGNALS[0].name,
+    timeseries::BALANCE_SIGNALS[1].name,
+    timeseries::BALANCE_SIGNALS[2].name,
 ];
 
-/// The time column, first.
-const TIME_COLUMN: &str = "t_s";
-
-/// Balance columns, appended when balances are given.
-pub const BALANCE_COLUMNS: [&str; 3] = ["balance_force_n", "balance_moment_nm", "balance_power_w"];
-
-/// The header of the time series, in column order: `t_s`, the
-/// observation's signals ([`signals::SIGNALS`]) with the three input
-/// torques after the first [`signals::HEAD_LEN`].
+/// The header of the time series, in column order ([`timeseries::header`]
+/// without a plant's own signals).
 pub fn timeseries_header(with_balances: bool) -> Vec<String> {
-    let (head, tail) = SIGNALS.split_at(signals::HEAD_LEN);
-    let mut h = vec![TIME_COLUMN.to_string()];
-    h.extend(head.iter().map(|s| s.name.to_string()));
-    h.extend(INPUT_COLUMNS.iter().map(|(n, _)| n.to_string()));
-    h.extend(tail.iter().map(|s| s.name.to_string()));
-    if with_balances {
-        h.extend(BALANCE_COLUMNS.iter().map(|n| n.to_string()));
-    }
-    h
-}
-
-/// A number in shortest round-trip form (`1e-7`, `15.0`, `NaN`).
-fn push_num(out: &mut String, x: f64) {
-    // Writing to a String cannot fail.
-    let _ = write!(out, "{x:?}");
+    timeseries::header(with_balances, &[])
+        .iter()
+        .map(|c| c.name.to_string())
+        .collect()
 }
 
 /// The time series as CSV text with a header row. With `balances` (one per
 /// sample), the balance columns are appended; a `None` balance is an empty cell.
 pub fn timeseries_csv(samples: &[Sample], balances: Option<&[Option<Balance>]>) -> String {
-    let mut out = timeseries_header(balances.is_some()).join(",");
-    out.push('\n');
-    for (i, s) in samples.iter().enumerate() {
-        let mut first = true;
-        let mut cell = |out: &mut String, x: f64| {
-            if !first {
-                out.push(',');
-            }
-            first = false;
-            push_num(out, x);
-        };
-        let (head, tail) = SIGNALS.split_at(signals::HEAD_LEN);
-        cell(&mut out, s.t_s);
-        for sig in head {
-            cell(&mut out, (sig.get)(&s.observation));
-        }
-        for (_, f) in INPUT_COLUMNS {
-            cell(&mut out, f(s));
-        }
-        for sig in tail {
-            cell(&mut out, (sig.get)(&s.observation));
-        }
-        if let Some(b) = balances {
-            match b.get(i).copied().flatten() {
-                Some(b) => {
-                    for x in [b.force_n, b.moment_nm, b.power_w] {
-                        cell(&mut out, x);
-                    }
-                }
-                None => out.push_str(",,,"),
-            }
-        }
-        out.push('\n');
-    }
-    out
+    timeseries_csv_with_extras(samples, balances, &[], &[])
 }
 
 /// Mode a new output file is created with, before the umask, as
@@ -245,37 +190,14 @@ pub fn write_timeseries(
 }
 
 /// [`timeseries_csv`] with a plant's own signals appended as columns
-/// (`columns` names, `rows` one per sample; missing cells stay empty).
+/// (`extra` their infos, `rows` one per sample; missing cells stay empty).
 pub fn timeseries_csv_with_extras(
     samples: &[Sample],
     balances: Option<&[Option<Balance>]>,
-    columns: &[String],
+    extra: &[SignalInfo],
     rows: &[Vec<f64>],
 ) -> String {
-    let base = timeseries_csv(samples, balances);
-    if columns.is_empty() {
-        return base;
-    }
-    let mut out = String::with_capacity(base.len() * 2);
-    for (i, line) in base.lines().enumerate() {
-        out.push_str(line);
-        if i == 0 {
-            for c in columns {
-                out.push(',');
-                out.push_str(c);
-            }
-        } else {
-            let row = rows.get(i - 1);
-            for k in 0..columns.len() {
-                out.push(',');
-                if let Some(x) = row.and_then(|r| r.get(k)) {
-                    push_num(&mut out, *x);
-                }
-            }
-        }
-        out.push('\n');
-    }
-    out
+    timeseries::csv(&timeseries::columns(samples, balances, extra, rows))
 }
 
 /// Write a run's `timeseries.csv` into `dir` atomically, with its plant's own

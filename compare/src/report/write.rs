@@ -125,12 +125,7 @@ pub fn write_outputs_with(
                 };
                 let models: Vec<ModelLog> = runs
                     .iter()
-                    .map(|r| ModelLog {
-                        model: &r.job.model,
-                        samples: &r.result.samples,
-                        scenes: &r.result.scenes,
-                        shapes: &r.result.shapes,
-                    })
+                    .map(|r| ModelLog::of_run(&r.job.model, &r.result))
                     .collect();
                 let errors: Vec<ErrorLog> = shared
                     .errors
