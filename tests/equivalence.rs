@@ -26,13 +26,13 @@ fn runs(dt_s: f64) -> (RunResult, RunResult) {
     let m = Manoeuvre::from_file(fixture("manoeuvres/minor_steer_torque.toml")).unwrap();
     let model = Model::new(&v, Options::default());
     let mut sym = symbolic_plant(&model, &m.initial, SimConfig::default());
-    let rs = run(&mut sym, &m, v.drive.front_split);
+    let rs = run(&mut sym, &m);
     let cfg = multibody::Config {
         dt_s,
         ..multibody::Config::equivalent()
     };
     let mut mb = MultibodyPlant::new(&v, &cfg, &m.initial).unwrap();
-    let rm = run(&mut mb, &m, v.drive.front_split);
+    let rm = run(&mut mb, &m);
     (rs, rm)
 }
 

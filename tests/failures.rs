@@ -30,7 +30,7 @@ fn manoeuvre(inputs: &str, speed: f64) -> Manoeuvre {
 fn check_stop(m: &Manoeuvre, status: &str) -> f64 {
     let model = model();
     let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-    let r = run(&mut plant, m, 0.0);
+    let r = run(&mut plant, m);
     assert_eq!(r.status, status, "{:?}", r.failure);
     let t = r.failure_time_s.expect("a failure time");
     assert!(t > 0.0 && t < m.duration_s);
@@ -95,7 +95,7 @@ fn a_quiet_run_completes() {
         15.0,
     );
     let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-    let r = run(&mut plant, &m, 0.0);
+    let r = run(&mut plant, &m);
     assert_eq!(r.status, STATUS_OK);
     assert_eq!(r.samples.len(), 1001);
 }

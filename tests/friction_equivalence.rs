@@ -38,10 +38,10 @@ fn manoeuvre(toml: &str, road: &str) -> Manoeuvre {
 fn runs(v: &Vehicle, m: &Manoeuvre) -> (RunResult, RunResult) {
     let model = Model::new(v, Options::default());
     let mut sym = symbolic_plant_for(&model, m, SimConfig::default());
-    let rs = run(&mut sym, m, v.drive.front_split);
+    let rs = run(&mut sym, m);
     let cfg = multibody::Config::equivalent();
     let mut mb = MultibodyPlant::for_manoeuvre(v, &cfg, m).unwrap();
-    let rm = run(&mut mb, m, v.drive.front_split);
+    let rm = run(&mut mb, m);
     assert_eq!(rs.status, STATUS_OK, "symbolic: {:?}", rs.failure);
     assert_eq!(rm.status, STATUS_OK, "multibody: {:?}", rm.failure);
     assert_eq!(rs.samples.len(), rm.samples.len());

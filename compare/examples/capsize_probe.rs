@@ -172,7 +172,7 @@ fn main() -> Result<()> {
         {
             let model = Model::new(&vehicle, Options::default());
             let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-            let r = run::run(&mut plant, &m, vehicle.drive.front_split);
+            let r = run::run(&mut plant, &m);
             print_row("symbolic", speed, &r);
         }
         for (name, config) in chain() {
@@ -183,7 +183,7 @@ fn main() -> Result<()> {
                 continue;
             }
             let mut plant = MultibodyPlant::new(&vehicle, &config, &m.initial)?;
-            let r = run::run(&mut plant, &m, vehicle.drive.front_split);
+            let r = run::run(&mut plant, &m);
             print_row(name, speed, &r);
         }
     }
@@ -223,7 +223,7 @@ fn run_file(vehicle: &Vehicle, file: &str, only: Option<&str>) -> Result<()> {
         if selected(only, "symbolic") {
             let model = Model::new(vehicle, Options::default());
             let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-            let r = run::run(&mut plant, m, vehicle.drive.front_split);
+            let r = run::run(&mut plant, m);
             print_file_row(&m.name, "symbolic", &r);
         }
         for (name, config) in chain() {
@@ -231,7 +231,7 @@ fn run_file(vehicle: &Vehicle, file: &str, only: Option<&str>) -> Result<()> {
                 continue;
             }
             let mut plant = MultibodyPlant::new(vehicle, &config, &m.initial)?;
-            let r = run::run(&mut plant, m, vehicle.drive.front_split);
+            let r = run::run(&mut plant, m);
             print_file_row(&m.name, name, &r);
         }
     }

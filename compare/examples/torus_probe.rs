@@ -64,7 +64,7 @@ fn main() {
     };
     println!("drag_at_ground {}", cfg.drag_at_ground);
     let mut plant = MultibodyPlant::new(&v, &cfg, &man.initial).unwrap();
-    let r = run(&mut plant, &man, 0.0);
+    let r = run(&mut plant, &man);
     let last: Vec<_> = r.samples.iter().filter(|s| s.t_s > 40.0).collect();
     let n = last.len() as f64;
     let avg = |f: &dyn Fn(&compare::run::Sample) -> f64| last.iter().map(|s| f(s)).sum::<f64>() / n;

@@ -134,42 +134,33 @@ impl RunResult {
 }
 
 /// Run `manoeuvre` on `plant`, which must be at the manoeuvre's initial
-/// condition; `vehicle_split` [-] is the drive split unless the manoeuvre
-/// overrides it.
-pub fn run<P: Plant + ?Sized>(
-    plant: &mut P,
-    manoeuvre: &Manoeuvre,
-    vehicle_split: f64,
-) -> RunResult {
-    run_with_progress(plant, manoeuvre, vehicle_split, |_| {})
+/// condition. The drive split is resolved here, once: the manoeuvre's if it
+/// sets one, else that of the vehicle the plant was built from
+/// ([`Plant::front_split`]).
+pub fn run<P: Plant + ?Sized>(plant: &mut P, manoeuvre: &Manoeuvre) -> RunResult {
+    run_with_progress(plant, manoeuvre, |_| {})
 }
 
 /// [`run`], calling `progress` with the simulated time [s] at every sample.
-pub fn run_with_progress<P, F>(
-    plant: &mut P,
-    manoeuvre: &Manoeuvre,
-    vehicle_split: f64,
-    mut progress: F,
-) -> RunResult
+pub fn run_with_progress<P, F>(plant: &mut P, manoeuvre: &Manoeuvre, mut progress: F) -> RunResult
 where
     P: Plant + ?Sized,
     F: FnMut(f64),
 {
-    run_observed(plant, manoeuvre, vehicle_split, &mut progress)
+    run_observed(plant, manoeuvre, &mut progress)
 }
 
 /// [`run`], telling `observer` of the start and of every sample.
 pub fn run_observed<P>(
     plant: &mut P,
     manoeuvre: &Manoeuvre,
-    vehicle_split: f64,
     observer: &mut dyn Observer,
 ) -> RunResult
 where
     P: Plant + ?Sized,
 {
     let started = Instant::now();
-    let mut controls = Controls::new(manoeuvre, vehicle_split);
+    let mut controls = Controls::new(manoeuvre, plant.front_split());
     controls.calibrate(manoeuvre, plant.controller_calibration());
     // Asked only of a rider who will hold it: finding it may cost a run.
     if controls.rider().cruises()
@@ -178,25 +169,17 @@ where
     {
         controls.start_cruising(cruise);
     }
-    drive(
-        plant,
-        manoeuvre,
-        vehicle_split,
-        &mut controls,
-        observer,
-        started,
-    )
+    drive(plant, manoeuvre, &mut controls, observer, started)
 }
 
 /// Drive `plant` (at the manoeuvre's initial condition) with any
 /// [`Controller`] over the manoeuvre's duration, at its control and output
 /// rates: the manoeuvre gives the timing only, the controller every input
 /// (the file's profiles and rider are not used). The run's drive split is the
-/// controller's, else the manoeuvre's or `vehicle_split` [-].
+/// controller's, else the manoeuvre's or the plant's vehicle's.
 pub fn run_controller<P, C, F>(
     plant: &mut P,
     manoeuvre: &Manoeuvre,
-    vehicle_split: f64,
     controller: &mut C,
     mut progress: F,
 ) -> RunResult
@@ -205,21 +188,13 @@ where
     C: Controller + ?Sized,
     F: FnMut(f64),
 {
-    drive(
-        plant,
-        manoeuvre,
-        vehicle_split,
-        controller,
-        &mut progress,
-        Instant::now(),
-    )
+    drive(plant, manoeuvre, controller, &mut progress, Instant::now())
 }
 
 /// The loop of every run: observe, record, ask the controller, advance.
 fn drive<P, C>(
     plant: &mut P,
     manoeuvre: &Manoeuvre,
-    vehicle_split: f64,
     controller: &mut C,
     observer: &mut dyn Observer,
     started: Instant,
@@ -308,7 +283,7 @@ where
         real_time_factor: (wall_time_s > 0.0).then(|| completed / wall_time_s),
         front_split: controller
             .front_split()
-            .unwrap_or_else(|| manoeuvre.front_split_or(vehicle_split)),
+            .unwrap_or_else(|| manoeuvre.front_split_or(plant.front_split())),
         warnings: plant
             .warnings()
             .into_iter()

@@ -91,12 +91,12 @@ const LOCK: &str =
 fn symbolic(v: &Vehicle, m: &Manoeuvre, options: Options) -> RunResult {
     let model = Model::new(v, options);
     let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-    run::run(&mut plant, m, v.drive.front_split)
+    run::run(&mut plant, m)
 }
 
 fn multibody(v: &Vehicle, m: &Manoeuvre, config: multibody::Config) -> RunResult {
     let mut plant = MultibodyPlant::for_manoeuvre(v, &config, m).unwrap();
-    run::run(&mut plant, m, v.drive.front_split)
+    run::run(&mut plant, m)
 }
 
 /// The ellipse norm of one tire's sample against the law's own peaks at

@@ -29,7 +29,7 @@ fn short_run() -> Vec<Sample> {
     let v = vehicle::Vehicle::from_file(fixture("vehicles/paper_awd.toml")).unwrap();
     let model = Model::new(&v, Options::default());
     let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-    let r = run::run(&mut plant, &m, v.drive.front_split);
+    let r = run::run(&mut plant, &m);
     assert!(r.is_ok());
     r.samples
 }
@@ -205,7 +205,7 @@ fn multibody_run() -> compare::RunResult {
     let m = Manoeuvre::from_toml_str(text, Path::new("pulse.toml")).unwrap();
     let v = vehicle::Vehicle::from_file(fixture("vehicles/paper_awd.toml")).unwrap();
     let mut plant = MultibodyPlant::for_manoeuvre(&v, &multibody::Config::default(), &m).unwrap();
-    let r = run::run(&mut plant, &m, v.drive.front_split);
+    let r = run::run(&mut plant, &m);
     assert!(r.is_ok(), "{:?}", r.failure);
     r
 }

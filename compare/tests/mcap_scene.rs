@@ -45,11 +45,11 @@ fn runs() -> Vec<(&'static str, RunResult)> {
         };
         let model = Model::new(&v, options);
         let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-        run::run(&mut plant, &m, v.drive.front_split)
+        run::run(&mut plant, &m)
     };
     let multibody = |config| {
         let mut plant = MultibodyPlant::for_manoeuvre(&v, &config, &m).unwrap();
-        run::run(&mut plant, &m, v.drive.front_split)
+        run::run(&mut plant, &m)
     };
     vec![
         ("symbolic", symbolic(TireShape::Thin)),

@@ -277,14 +277,9 @@ fn exercise(label: &str, v: &Vehicle, m: &Manoeuvre, trim: bool) -> Vec<String> 
         statuses.extend(trim_and_linearize(label, &model, v));
     }
     let short = shortened(m);
-    let split = v.drive.front_split;
     let config = SimConfig::default();
     let mut plant = symbolic_plant(&model, &short.initial, config);
-    statuses.push(checked(
-        label,
-        "symbolic",
-        &run::run(&mut plant, &short, split),
-    ));
+    statuses.push(checked(label, "symbolic", &run::run(&mut plant, &short)));
     let (steps, _) = plant.work();
     assert!(
         steps <= config.budget.max_steps,
@@ -295,11 +290,7 @@ fn exercise(label: &str, v: &Vehicle, m: &Manoeuvre, trim: bool) -> Vec<String> 
         let config = multibody::Config::default();
         match MultibodyPlant::new(v, &config, &short.initial) {
             Ok(mut p) => {
-                statuses.push(checked(
-                    label,
-                    "multibody",
-                    &run::run(&mut p, &short, split),
-                ));
+                statuses.push(checked(label, "multibody", &run::run(&mut p, &short)));
                 // The machine's budget: on average at most
                 // `max_substeps_per_step` engine steps per step of dt_s.
                 let w = p.machine().work();

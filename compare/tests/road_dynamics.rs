@@ -15,7 +15,7 @@ fn vehicle() -> Vehicle {
 
 fn drive(v: &Vehicle, m: &Manoeuvre) -> RunResult {
     let mut plant = MultibodyPlant::for_manoeuvre(v, &multibody::Config::default(), m).unwrap();
-    run::run(&mut plant, m, v.drive.front_split)
+    run::run(&mut plant, m)
 }
 
 /// Mean total drive torque τwr + τwf over samples with t ≥ `from` [N m].

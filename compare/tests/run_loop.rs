@@ -33,7 +33,7 @@ tau_rear = { kind = "constant", value = 1.0 }
 fn samples_at_output_rate_with_exact_times() {
     let m = manoeuvre(OPEN_LOOP);
     let mut plant = ToyPlant::new(10.0);
-    let r = run::run(&mut plant, &m, 0.0);
+    let r = run::run(&mut plant, &m);
     assert_eq!(r.status, STATUS_OK);
     assert!(r.is_ok() && r.failure.is_none() && r.failure_time_s.is_none());
     assert_eq!(plant.advances, 1000);
@@ -54,7 +54,7 @@ fn samples_at_output_rate_with_exact_times() {
 #[test]
 fn samples_hold_the_inputs_of_the_interval_before_them() {
     let m = manoeuvre(OPEN_LOOP);
-    let r = run::run(&mut ToyPlant::new(10.0), &m, 0.0);
+    let r = run::run(&mut ToyPlant::new(10.0), &m);
     // t = 0: nothing applied yet.
     assert_eq!(r.samples[0].inputs, compare::plant::Inputs::default());
     // Sample at 0.5 s: inputs computed at the tick 0.499 s.
@@ -78,7 +78,7 @@ fn samples_hold_the_inputs_of_the_interval_before_them() {
 fn vehicle_split_applies_without_override() {
     let text = OPEN_LOOP.replace("front_split = 0.25\n", "");
     let m = manoeuvre(&text);
-    let r = run::run(&mut ToyPlant::new(10.0), &m, 0.5);
+    let r = run::run(&mut ToyPlant::new(10.0).with_front_split(0.5), &m);
     assert_eq!(r.front_split, 0.5);
     assert_eq!(r.samples[10].inputs.tau_front, 4.0);
     assert_eq!(r.samples[10].inputs.tau_rear, 5.0);
@@ -90,7 +90,7 @@ fn failure_stops_the_run_and_keeps_samples() {
     let m = manoeuvre(OPEN_LOOP);
     let mut plant = ToyPlant::new(10.0);
     plant.fail_at_s = Some(0.2555);
-    let r = run::run(&mut plant, &m, 0.0);
+    let r = run::run(&mut plant, &m);
     assert_eq!(r.status, "capsized");
     assert!(!r.is_ok());
     let f = r.failure.as_ref().unwrap();
@@ -112,7 +112,7 @@ fn failure_stops_the_run_and_keeps_samples() {
 fn progress_is_called_once_per_sample() {
     let m = manoeuvre(OPEN_LOOP);
     let mut times = Vec::new();
-    run::run_with_progress(&mut ToyPlant::new(10.0), &m, 0.0, |t| times.push(t));
+    run::run_with_progress(&mut ToyPlant::new(10.0), &m, |t| times.push(t));
     assert_eq!(times.len(), 101);
     assert_eq!(times[100], 1.0);
 }
@@ -122,7 +122,7 @@ fn steady_turn_loops_reach_their_targets_on_the_toy_plant() {
     // The real fixture, on a plant with counter-steering signs: the default
     // sign -1 must drive the yaw rate up to the target.
     let m = Manoeuvre::from_file(fixture("manoeuvres/steady_turn.toml")).unwrap();
-    let r = run::run(&mut ToyPlant::new(15.0), &m, 0.0);
+    let r = run::run(&mut ToyPlant::new(15.0), &m);
     assert_eq!(r.status, STATUS_OK);
     assert_eq!(r.samples.len(), 3001);
     let last = r.samples.last().unwrap();
@@ -230,7 +230,7 @@ kd = 1.0
 #[test]
 fn the_last_tick_is_recorded_off_the_output_grid() {
     let m = manoeuvre(&OPEN_LOOP.replace("duration_s = 1.0", "duration_s = 2.825"));
-    let r = run::run(&mut ToyPlant::new(10.0), &m, 0.0);
+    let r = run::run(&mut ToyPlant::new(10.0), &m);
     assert_eq!(r.status, STATUS_OK);
     let last = r.samples.last().unwrap();
     assert_eq!(last.t_s, 2.825);
@@ -247,6 +247,9 @@ struct NanPlant {
 }
 
 impl compare::plant::Plant for NanPlant {
+    fn front_split(&self) -> f64 {
+        self.inner.front_split()
+    }
     fn observe(&self) -> compare::Observation {
         let mut o = self.inner.observe();
         if self.inner.t >= self.nan_at_s - 1e-12 {
@@ -273,7 +276,7 @@ fn a_non_finite_observation_ends_the_run_unrecorded() {
         inner: ToyPlant::new(10.0),
         nan_at_s: 0.5,
     };
-    let r = run::run(&mut plant, &m, 0.0);
+    let r = run::run(&mut plant, &m);
     assert_eq!(r.status, "diverged");
     assert_eq!(r.failure_time_s, Some(0.5));
     assert!(

@@ -124,7 +124,7 @@ fn accel_in_turn_symbolic_front_load_falls_smoothly() {
     let m = Manoeuvre::from_file(fixture("manoeuvres/accel_in_turn.toml")).unwrap();
     let model = Model::new(&v, m.symbolic_options(Options::default()));
     let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-    let r = run(&mut plant, &m, v.drive.front_split);
+    let r = run(&mut plant, &m);
     assert_eq!(r.status, STATUS_OK);
     let front: Vec<(f64, f64)> = r
         .samples

@@ -114,7 +114,7 @@ tau_steer = { kind = "pulse", t0_s = 0.1, width_s = 0.2, amplitude = 2.0 }
     let man = Manoeuvre::from_toml_str(text, std::path::Path::new("pulse.toml")).unwrap();
     let m = model();
     let mut plant = symbolic_plant(&m, &man.initial, SimConfig::default());
-    let r = run::run(&mut plant, &man, 0.0);
+    let r = run::run(&mut plant, &man);
     assert_eq!(r.status, STATUS_OK);
     let at = |t: f64| r.samples.iter().find(|s| s.t_s >= t).unwrap().observation;
     assert!(at(0.15).steer > 0.0, "the bar first turns right");

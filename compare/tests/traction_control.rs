@@ -42,7 +42,7 @@ fn parse(text: &str) -> Result<Manoeuvre, ManoeuvreError> {
 
 fn multibody(v: &Vehicle, m: &Manoeuvre, config: multibody::Config) -> RunResult {
     let mut plant = MultibodyPlant::for_manoeuvre(v, &config, m).unwrap();
-    let r = run::run(&mut plant, m, v.drive.front_split);
+    let r = run::run(&mut plant, m);
     assert_eq!(r.status, STATUS_OK, "{:?}", r.failure);
     r
 }
@@ -118,7 +118,7 @@ fn fixed_split_and_idle_traction_control_leave_the_inputs_bit_identical() {
     let run_with = |extra: &str| {
         let m = parse(&format!("{base}{extra}")).unwrap();
         let mut plant = symbolic_plant(&model, &m.initial, SimConfig::default());
-        run::run(&mut plant, &m, v.drive.front_split)
+        run::run(&mut plant, &m)
     };
     let plain = run_with("");
     assert_eq!(plain.status, STATUS_OK);
@@ -242,7 +242,7 @@ fn traction_control_holds_the_default_target_past_the_peak() {
     let open = parse(&straight(300.0, 0.0, 0.3, 0.6, "")).unwrap();
     let mut plant =
         MultibodyPlant::for_manoeuvre(&v, &multibody::Config::default(), &open).unwrap();
-    let r = run::run(&mut plant, &open, 0.0);
+    let r = run::run(&mut plant, &open);
     let peak = r
         .samples
         .iter()
@@ -292,7 +292,7 @@ fn low_grip_fixtures_run_with_their_outcomes() {
             ("multibody_equivalent", multibody::Config::equivalent()),
         ] {
             let mut plant = MultibodyPlant::for_manoeuvre(&v, &config, &m).unwrap();
-            let r = run::run(&mut plant, &m, v.drive.front_split);
+            let r = run::run(&mut plant, &m);
             let peak = |f: fn(&compare::Observation) -> f64| {
                 r.samples
                     .iter()

@@ -382,7 +382,7 @@ fn check(case: Case) {
         );
         let m = manoeuvre(case, t);
         let mut plant = (model.build)(&v, &m);
-        let r = run::run(plant.as_mut(), &m, v.drive.front_split);
+        let r = run::run(plant.as_mut(), &m);
         assert_eq!(r.status, STATUS_OK, "{}: {:?}", model.name, r.failure);
         let first = r.samples.iter().find(|s| s.t_s >= WINDOW_START_S).unwrap();
         let last = r.samples.last().unwrap();

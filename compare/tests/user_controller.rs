@@ -64,7 +64,7 @@ fn a_user_controller_and_the_step_plant_repeat_the_built_in_run_on_every_model()
         assert_eq!(built_in.status, STATUS_OK, "{id}");
         let mut user = open_loop;
         let mine = catalogue::with_plant(id, &v, &Setup::default(), &m, |p| {
-            run::run_controller(p, &m, v.drive.front_split, &mut user, |_| {})
+            run::run_controller(p, &m, &mut user, |_| {})
         })
         .unwrap();
         assert_same_samples(&built_in, &mine, &format!("run_controller on {id}"));
@@ -133,7 +133,7 @@ fn a_user_speed_hold_keeps_the_speed_on_every_model() {
     for id in ModelId::ALL {
         let speed_after = |c: &mut dyn Controller| {
             let r = catalogue::with_plant(id, &v, &Setup::default(), &m, |p| {
-                run::run_controller(p, &m, v.drive.front_split, c, |_| {})
+                run::run_controller(p, &m, c, |_| {})
             })
             .unwrap();
             assert_eq!(r.status, STATUS_OK, "{id}");

@@ -86,7 +86,7 @@ fn a_raised_remainder_inertia_is_reported_with_its_amounts() {
     let mut short = m.clone();
     short.duration_s = 0.05;
     let mut plant = MultibodyPlant::new(&v, &multibody::Config::default(), &short.initial).unwrap();
-    let r = run::run(&mut plant, &short, v.drive.front_split);
+    let r = run::run(&mut plant, &short);
     assert_eq!(r.summary().warnings, warnings);
     let json = serde_json::to_value(r.summary()).unwrap();
     assert_eq!(

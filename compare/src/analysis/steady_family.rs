@@ -150,7 +150,7 @@ pub(crate) fn multibody_row(
             return row;
         }
     };
-    let result: RunResult = run(&mut plant, &m, vehicle.drive.front_split);
+    let result: RunResult = run(&mut plant, &m);
     if !result.is_ok() {
         row.status = result.status.clone();
         return row;

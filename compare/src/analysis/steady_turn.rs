@@ -215,7 +215,7 @@ pub fn verify(
     };
     let trim = TrimReport::new(model, &trim::solve(model, &target)?);
     let mut plant = symbolic_plant(model, &manoeuvre.initial, config);
-    let result = run::run_with_progress(&mut plant, manoeuvre, split, progress);
+    let result = run::run_with_progress(&mut plant, manoeuvre, progress);
     let balances = run::balances(model, &result.samples);
     let window = window_stats(&result.samples, &balances, WINDOW_START_S, WINDOW_END_S);
     Ok(Verification {

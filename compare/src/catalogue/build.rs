@@ -116,8 +116,7 @@ pub fn run_observed(
     manoeuvre: &Manoeuvre,
     observer: &mut dyn run::Observer,
 ) -> Result<RunResult, PlantBuildError> {
-    let split = vehicle.drive.front_split;
     with_plant(id, vehicle, setup, manoeuvre, |plant| {
-        run::run_observed(plant, manoeuvre, split, observer)
+        run::run_observed(plant, manoeuvre, observer)
     })
 }

@@ -39,6 +39,11 @@ pub trait Plant {
         Ok(())
     }
 
+    /// The drive split ξ of the vehicle the plant was built from [-]: a
+    /// run's split unless its manoeuvre sets one (resolved once, in
+    /// [`crate::run::run`]).
+    fn front_split(&self) -> f64;
+
     /// Integrate over `dt` [s] with `inputs` held. On failure the plant
     /// stays at the start of the interval.
     fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure>;

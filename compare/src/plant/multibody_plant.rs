@@ -225,6 +225,10 @@ impl Plant for MultibodyPlant {
         w
     }
 
+    fn front_split(&self) -> f64 {
+        self.vehicle.drive.front_split
+    }
+
     fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {
         self.machine.advance(inputs, dt).map_err(RunFailure::from)
     }

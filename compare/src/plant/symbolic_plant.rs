@@ -71,6 +71,10 @@ impl Plant for Simulator<'_> {
         Simulator::check_start(self).map_err(RunFailure::from)
     }
 
+    fn front_split(&self) -> f64 {
+        self.model().vehicle().drive.front_split
+    }
+
     fn advance(&mut self, inputs: &Inputs, dt: f64) -> Result<(), RunFailure> {
         Simulator::advance(self, inputs, dt).map_err(RunFailure::from)
     }

@@ -92,6 +92,8 @@ pub struct ToyPlant {
     pub last: Inputs,
     pub advances: usize,
     pub fail_at_s: Option<f64>,
+    /// The drive split ξ of its "vehicle" [-].
+    pub front_split: f64,
 }
 
 /// Speed gain of the toy plant [m/s² per N m].
@@ -112,11 +114,23 @@ impl ToyPlant {
             last: Inputs::default(),
             advances: 0,
             fail_at_s: None,
+            front_split: 0.0,
+        }
+    }
+
+    /// The toy with the drive split ξ of its "vehicle" [-].
+    pub fn with_front_split(self, front_split: f64) -> Self {
+        Self {
+            front_split,
+            ..self
         }
     }
 }
 
 impl Plant for ToyPlant {
+    fn front_split(&self) -> f64 {
+        self.front_split
+    }
     fn observe(&self) -> Observation {
         let mut o = observation(self.t, self.speed, self.yaw_rate, 0.0);
         o.drive_power = (self.last.tau_rear + self.last.tau_front) * self.speed;
