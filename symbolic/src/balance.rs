@@ -39,6 +39,7 @@ pub struct Balance {
 /// The balances term by term.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct BalanceDetail {
+    /// The residual norms |ΔF|, |ΔM| and ΔP (eqs. 29–31).
     pub balance: Balance,
     /// ΔF in Σ1 (x, y) [N].
     pub force_residual_n: [f64; 2],

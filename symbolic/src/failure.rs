@@ -9,9 +9,17 @@ use serde::{Deserialize, Serialize};
 #[serde(tag = "reason", rename_all = "snake_case")]
 pub enum StepLimit {
     /// The step the controller asked for fell below the minimum [s].
-    StepTooSmall { step_s: f64, min_step_s: f64 },
+    StepTooSmall {
+        /// The step asked for [s].
+        step_s: f64,
+        /// The budget's smallest step ([`crate::integrate::StepBudget::min_step_s`]) [s].
+        min_step_s: f64,
+    },
     /// The step attempts reached the maximum [-].
-    TooManySteps { steps: u64 },
+    TooManySteps {
+        /// Step attempts spent, accepted or rejected [-].
+        steps: u64,
+    },
 }
 
 impl std::fmt::Display for StepLimit {
@@ -36,16 +44,38 @@ pub enum Failure {
     /// The state or its derivative became non-finite; `what` names which
     /// quantities and why, where known (e.g. the toroidal pitch has no solution).
     #[error("diverged at t = {t_s_} s: {what}", t_s_ = vehicle::fmt_value(*.t_s))]
-    Diverged { t_s: f64, what: String },
+    Diverged {
+        /// Time at which the non-finite value was found [s].
+        t_s: f64,
+        /// Which quantities are non-finite and why, where known.
+        what: String,
+    },
     /// |roll| passed the capsize limit.
     #[error("capsized at t = {t_s_} s (roll {roll_rad_} rad)", t_s_ = vehicle::fmt_value(*.t_s), roll_rad_ = vehicle::fmt_value(*.roll_rad))]
-    Capsized { t_s: f64, roll_rad: f64 },
+    Capsized {
+        /// Time at which |φ| was found past the limit [s].
+        t_s: f64,
+        /// Roll φ there [rad].
+        roll_rad: f64,
+    },
     /// A tire's slip left the range its law is valid for.
     #[error("lost the {wheel} tire at t = {t_s_} s (theoretical slip {sigma_})", t_s_ = vehicle::fmt_value(*.t_s), sigma_ = vehicle::fmt_value(*.sigma))]
-    TireLost { t_s: f64, wheel: String, sigma: f64 },
+    TireLost {
+        /// Time at which the slip was found past the limit [s].
+        t_s: f64,
+        /// Which tire: `rear` or `front`.
+        wheel: String,
+        /// Its total theoretical slip σ, above the tire's `slip_limit` [-].
+        sigma: f64,
+    },
     /// The adaptive integrator could not meet its tolerance within its budget.
     #[error("step failure at t = {t_s_} s: {reason}", t_s_ = vehicle::fmt_value(*.t_s))]
-    StepFailure { t_s: f64, reason: StepLimit },
+    StepFailure {
+        /// Time the integrator had reached when the limit was hit [s].
+        t_s: f64,
+        /// Which limit of the budget.
+        reason: StepLimit,
+    },
 }
 
 impl Failure {

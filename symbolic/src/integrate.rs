@@ -15,11 +15,19 @@ use serde::{Deserialize, Serialize};
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Integrator {
     /// Classic fixed-step Runge–Kutta 4 with step `step_s` [s].
-    Rk4 { step_s: f64 },
+    Rk4 {
+        /// Nominal step [s]: each interval is split into round(duration /
+        /// `step_s`) equal steps, at least one.
+        step_s: f64,
+    },
     /// Embedded Dormand–Prince 5(4) with error control.
     DormandPrince {
+        /// Relative tolerance of the local error, per state component [-].
         rtol: f64,
+        /// Absolute tolerance of the local error, in each state component's
+        /// own unit (m, rad, m/s, rad/s); the scale is atol + rtol |y|.
         atol: f64,
+        /// Largest step the controller may take [s].
         max_step_s: f64,
     },
 }
@@ -73,11 +81,25 @@ const MIN_SHRINK: f64 = 0.2;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum StepError {
     /// A derivative or the state became non-finite at time `t` [s].
-    NonFinite { t: f64 },
+    NonFinite {
+        /// Time it was found [s]: the failing step's start (Dormand–Prince) or
+        /// end (RK4).
+        t: f64,
+    },
     /// The controller asked for a step `h` [s] below the budget's minimum at time `t` [s].
-    StepTooSmall { t: f64, h: f64 },
+    StepTooSmall {
+        /// Time reached when the controller asked for the step [s].
+        t: f64,
+        /// The step asked for [s].
+        h: f64,
+    },
     /// The budget's `steps` step attempts were spent by time `t` [s].
-    TooManySteps { t: f64, steps: u64 },
+    TooManySteps {
+        /// Time reached when the budget ran out [s].
+        t: f64,
+        /// Step attempts spent, accepted or rejected [-].
+        steps: u64,
+    },
 }
 
 /// What the adaptive integrator carries from one call to the next.

@@ -9,6 +9,8 @@
 //! [`Model`] is immutable (built from a [`vehicle::Vehicle`]); [`State`] and
 //! [`Inputs`] are plain data.
 
+#![warn(missing_docs)]
+
 pub mod ad;
 pub mod balance;
 pub mod codegen;

@@ -82,7 +82,9 @@ pub enum Evaluator {
 /// `Options { tire_shape: TireShape::Toroidal, front_contact: FrontContact::Exact, ..Options::default() }`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Options {
+    /// How the tire forces and moments enter the equations of motion.
     pub forces: ForceModel,
+    /// How the vertical tire loads Zi are obtained.
     pub loads: LoadModel,
     /// Tire forces on (off: a free machine for conservation checks).
     pub tires: bool,

@@ -20,6 +20,7 @@ pub const MAX_DOUBLINGS: i32 = 40;
 /// e^Z, φ1(Z) … φ4(Z) of one matrix Z.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Phi<const N: usize> {
+    /// The matrix exponential e^Z.
     pub exp: SMatrix<f64, N, N>,
     /// φ1, φ2, φ3, φ4 in that order.
     pub phi: [SMatrix<f64, N, N>; 4],

@@ -28,13 +28,20 @@ pub const REFINE_STEPS: usize = 3;
 /// Why the pitch was not found.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum PitchError {
+    /// The f64 Newton solve of `front_gap` = 0 met a non-finite step, ran
+    /// [`MAX_ITERATIONS`] iterations, or converged with a gap above
+    /// [`GAP_TOLERANCE_M`].
     #[error(
         "front contact: pitch Newton did not converge in {iterations} iterations at roll {roll_rad} rad, steer {steer_rad} rad (gap {gap_m} m)"
     )]
     NoConvergence {
+        /// Newton iterations done [-].
         iterations: usize,
+        /// Roll φ the pitch was sought at [rad].
         roll_rad: f64,
+        /// Steer δ the pitch was sought at [rad].
         steer_rad: f64,
+        /// [`front_gap`] at the last iterate (z down: positive below the road) [m].
         gap_m: f64,
     },
 }
@@ -44,8 +51,9 @@ pub enum PitchError {
 pub struct Pitch<S> {
     /// μ [rad], positive nose up (right-handed about the axle, y to the right).
     pub mu: S,
-    /// ∂μ/∂φ, ∂μ/∂δ [-].
+    /// μφ = ∂μ/∂φ [-].
     pub mu_phi: S,
+    /// μδ = ∂μ/∂δ [-].
     pub mu_delta: S,
 }
 

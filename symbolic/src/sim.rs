@@ -59,6 +59,7 @@ use crate::{Inputs, Model, State};
 /// How a run integrates and when it gives up.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SimConfig {
+    /// Integration scheme, with its step or its tolerances.
     pub integrator: Integrator,
     /// |φ| beyond which the machine has capsized [rad].
     pub capsize_roll: f64,

@@ -34,9 +34,11 @@ pub fn down<S: Scalar>() -> Vector3<S> {
 /// points from A) [m].
 #[derive(Debug, Clone, Copy)]
 pub struct Placement<S> {
-    /// Σ2 (rear frame), Σ3 (rear frame, along the steering axis), Σ4 (front frame).
+    /// Σ2 (rear frame): rotation from its components to Σ1's [-].
     pub r2: Matrix3<S>,
+    /// Σ3 (rear frame, z along the steering axis): rotation to Σ1 [-].
     pub r3: Matrix3<S>,
+    /// Σ4 (front frame): rotation to Σ1 [-].
     pub r4: Matrix3<S>,
     /// Position of the rear-frame point that sits at A upright: T.
     pub t: Vector3<S>,

@@ -26,6 +26,7 @@ pub struct TrimTarget {
 /// A solved steady turn.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Trim {
+    /// The target it achieves.
     pub target: TrimTarget,
     /// The steady state (X = Y = ψ = θ = 0).
     pub state: State,
@@ -39,31 +40,53 @@ pub struct Trim {
     pub sideslip: f64,
     /// Turn radius of A, speed / yaw rate [m].
     pub radius: f64,
+    /// Rear tire slips, camber, forces and load at the trim.
     pub rear: WheelSignals,
+    /// Front tire slips, camber, forces and load at the trim.
     pub front: WheelSignals,
     /// Power of the drive torques [W].
     pub drive_power: f64,
     /// Newton–Euler balances at the trim (eqs. 29–31).
     pub balance: Balance,
-    /// Newton iterations used.
+    /// Newton iterations used [-].
     pub iterations: usize,
-    /// Final residual norm of the equations of motion.
+    /// Final residual norm of the equations of motion [N, N m].
     pub residual: f64,
 }
 
 /// Why a trim was not found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TrimError {
+    /// A field of the [`TrimTarget`] breaks its rule (speed positive, yaw
+    /// rate finite, front split in [0, 1]).
     #[error("trim target {field} = {value_} is invalid: {rule}", value_ = vehicle::fmt_value(*.value))]
     Invalid {
+        /// The target's field: `speed`, `yaw_rate` or `front_split`.
         field: &'static str,
+        /// Its value, in the field's unit (m/s, rad/s or -).
         value: f64,
+        /// The rule it breaks.
         rule: &'static str,
     },
+    /// Newton converged to a root no machine rides: |roll| or |steer| past
+    /// [`MAX_ROLL_RAD`] or [`MAX_STEER_RAD`], a lateral speed of A not below
+    /// the speed, or a non-finite unknown.
     #[error("the solution found is no steady turn (roll {roll_} rad, steer {steer_} rad)", roll_ = vehicle::fmt_value(*.roll), steer_ = vehicle::fmt_value(*.steer))]
-    Unphysical { roll: f64, steer: f64 },
+    Unphysical {
+        /// Roll φ of that root [rad].
+        roll: f64,
+        /// Steer δ of that root [rad].
+        steer: f64,
+    },
+    /// Newton spent [`MAX_ITERATIONS`], met a singular Jacobian, or its line
+    /// search found no finite residual.
     #[error("Newton did not converge in {iterations} iterations (residual {residual_})", residual_ = vehicle::fmt_value(*.residual))]
-    NoConvergence { iterations: usize, residual: f64 },
+    NoConvergence {
+        /// Newton iterations done [-].
+        iterations: usize,
+        /// Residual norm of the equations of motion there [N, N m].
+        residual: f64,
+    },
 }
 
 /// Newton iteration limit.

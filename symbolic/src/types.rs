@@ -16,8 +16,9 @@ use crate::coords::N_DOF;
 /// Configuration-dependent geometry (components in Σ1, points from A) [m].
 #[derive(Debug, Clone, Copy)]
 pub struct Pose<S> {
-    /// cos ψ, sin ψ.
+    /// cos ψ of the yaw ψ [-].
     pub cos_psi: S,
+    /// sin ψ of the yaw ψ [-].
     pub sin_psi: S,
     /// Orientation of Σ2 (rear frame) in Σ1: columns are X2, Y2, Z2.
     pub r2: Matrix3<S>,
@@ -31,11 +32,13 @@ pub struct Pose<S> {
     pub h: Vector3<S>,
     /// Front-frame mass centre Gf.
     pub gf: Vector3<S>,
-    /// Rear and front wheel centres.
+    /// Rear wheel centre Cr.
     pub cr: Vector3<S>,
+    /// Front wheel centre Cf.
     pub cf: Vector3<S>,
-    /// Rear and front contact points P, S.
+    /// Rear contact point P.
     pub p: Vector3<S>,
+    /// Front contact point S.
     pub s: Vector3<S>,
     /// Aerodynamic centre of pressure (fixed in the rear frame).
     pub cp: Vector3<S>,
@@ -49,10 +52,12 @@ pub struct Pose<S> {
     pub o_r: Vector3<S>,
     /// Pitch axis Rx(φ) Y (the rear axle direction) [-].
     pub pitch_axis: Vector3<S>,
-    /// Pitch μ [rad] and its partials ∂μ/∂φ, ∂μ/∂δ [-] (zero without the
-    /// front-contact constraint).
+    /// Pitch μ [rad] (zero without the front-contact constraint, as are its
+    /// partials).
     pub mu: S,
+    /// μφ = ∂μ/∂φ [-].
     pub mu_phi: S,
+    /// μδ = ∂μ/∂δ [-].
     pub mu_delta: S,
 }
 
@@ -69,20 +74,25 @@ pub struct Rates<S> {
     pub omega_r_body: Vector3<S>,
     /// ωf in Σ4 components (eq. 39) [rad/s].
     pub omega_f_body: Vector3<S>,
-    /// Velocities of Gr (eq. 34) and Gf (eq. 38) [m/s].
+    /// Velocity of Gr (eq. 34) [m/s].
     pub v_gr: Vector3<S>,
+    /// Velocity of Gf (eq. 38) [m/s].
     pub v_gf: Vector3<S>,
-    /// Wheel spin rates θ̇r, θ̇f relative to their frames [rad/s].
+    /// Rear wheel spin rate θ̇r relative to the rear frame [rad/s].
     pub spin_r: S,
+    /// Front wheel spin rate θ̇f relative to the front frame [rad/s].
     pub spin_f: S,
-    /// Total angular velocities of the wheels (eq. 43) [rad/s].
+    /// Total angular velocity of the rear wheel (eq. 43) [rad/s].
     pub omega_wr: Vector3<S>,
+    /// Total angular velocity of the front wheel (eq. 43) [rad/s].
     pub omega_wf: Vector3<S>,
-    /// Velocities of the tread material at P and S [m/s].
+    /// Velocity of the rear tread material at P [m/s].
     pub v_p_material: Vector3<S>,
+    /// Velocity of the front tread material at S [m/s].
     pub v_s_material: Vector3<S>,
-    /// Velocities of the contact points P and S as geometric points [m/s].
+    /// Velocity of the rear contact P as a geometric point [m/s].
     pub v_p: Vector3<S>,
+    /// Velocity of the front contact S as a geometric point [m/s].
     pub v_s: Vector3<S>,
     /// Velocity of the centre of pressure [m/s].
     pub v_cp: Vector3<S>,
@@ -94,7 +104,9 @@ pub struct Rates<S> {
 /// and the camber φ* of the wheel plane (components in Σ1).
 #[derive(Debug, Clone, Copy)]
 pub struct TireFrame<S> {
+    /// Heading x_T: unit vector along the wheel plane's trace on the road [-].
     pub x_t: Vector3<S>,
+    /// Lateral y_T = ẑ ∧ x_T: unit vector in the road plane, to the right [-].
     pub y_t: Vector3<S>,
     /// Camber φ* [rad], positive leaning right.
     pub camber: S,
@@ -103,18 +115,22 @@ pub struct TireFrame<S> {
 /// One tire's contact state.
 #[derive(Debug, Clone, Copy)]
 pub struct Contact<S> {
+    /// The tire frame at the contact.
     pub frame: TireFrame<S>,
+    /// The slips λ, α and the camber φ* the tire law is given.
     pub slip: Slip<S>,
     /// Forward speed of the contact point along x_T [m/s].
     pub vx: S,
     /// Vertical load Z [N].
     pub load: S,
+    /// The road's forces and moments on the tire, in the tire frame.
     pub forces: TireForces<S>,
 }
 
 /// Everything one evaluation of the dynamics computes.
 #[derive(Debug, Clone)]
 pub struct Evaluation<S> {
+    /// The configuration-dependent geometry at q.
     pub pose: Pose<S>,
     /// Rates at the actual q̇.
     pub rates: Rates<S>,
@@ -122,12 +138,14 @@ pub struct Evaluation<S> {
     pub unit: [Rates<S>; N_DOF],
     /// Mass matrix M(q) = ∂²T/∂q̇² [kg, kg m, kg m²].
     pub mass: [[S; N_DOF]; N_DOF],
-    /// Lagrangian terms f = ∂T/∂q − ∂V/∂q − (∂p/∂q) q̇ (generalized forces units).
+    /// Lagrangian terms f = ∂T/∂q − ∂V/∂q − (∂p/∂q) q̇ (generalized forces
+    /// units) [N, N m].
     pub lagrange: [S; N_DOF],
-    /// Kinetic and potential energy [J].
+    /// Kinetic energy T (eqs. 32–43) [J].
     pub kinetic: S,
+    /// Potential energy V of gravity on Gr and Gf (eq. 50) [J].
     pub potential: S,
-    /// Generalized momentum p = M q̇.
+    /// Generalized momentum p = M q̇ [kg m/s, kg m²/s].
     pub momentum: [S; N_DOF],
 }
 

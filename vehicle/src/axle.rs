@@ -6,7 +6,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Axle<T> {
+    /// The rear wheel's item.
     pub rear: T,
+    /// The front wheel's item.
     pub front: T,
 }
 
@@ -24,7 +26,9 @@ impl<T> Axle<T> {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum WheelId {
+    /// The rear wheel (contact P).
     Rear,
+    /// The front wheel (contact S), on the steered front frame.
     Front,
 }
 

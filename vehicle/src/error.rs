@@ -11,20 +11,32 @@ pub enum VehicleError {
     /// The file could not be read.
     #[error("{file}: cannot read the vehicle file: {source}")]
     Io {
+        /// The file as given.
         file: PathBuf,
+        /// The operating system's reason.
         #[source]
         source: std::io::Error,
     },
     /// The file is not valid TOML for the vehicle schema (syntax, a missing
     /// or unknown field, a wrong type). The message carries the field path.
     #[error("{file}: {message}")]
-    Parse { file: PathBuf, message: String },
+    Parse {
+        /// The file as given.
+        file: PathBuf,
+        /// The parser's message, prefixed with the line, the column and (where
+        /// known) the field.
+        message: String,
+    },
     /// A field holds a value that breaks a physical or consistency rule.
     #[error("{file}: field `{field}` = {value}: {rule}")]
     Invalid {
+        /// The file as given.
         file: PathBuf,
+        /// Dotted field path, e.g. `wheels.rear.spin_inertia`.
         field: String,
+        /// The value as shown to the user (a number exactly as parsed).
         value: String,
+        /// The rule it breaks.
         rule: String,
     },
 }

@@ -9,6 +9,8 @@
 //! Axes follow the paper: x forward, y right, z down; SI units, angles in
 //! radians.
 
+#![warn(missing_docs)]
+
 mod axle;
 mod check;
 pub mod error;

@@ -20,9 +20,14 @@ use crate::pacmc::CombinedSlip;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MultibodySpec {
+    /// The rider's share of the rear frame (`[multibody.rider]`).
     pub rider: Rider,
+    /// The rear swingarm and its shock (`[multibody.swingarm]`).
     pub swingarm: Swingarm,
+    /// The fork sliders and the fork's spring and damper (`[multibody.fork]`).
     pub fork: Fork,
+    /// Tire properties beyond the paper's (`[multibody.tires.rear]`,
+    /// `[multibody.tires.front]`).
     pub tires: Axle<TireExtras>,
 }
 

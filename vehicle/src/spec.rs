@@ -23,16 +23,25 @@ pub struct Vehicle {
     pub source: String,
     /// Gravitational acceleration g [m/s²].
     pub gravity: f64,
+    /// Sharp-style geometry (Fig. 1): caster, trail, mass-centre positions,
+    /// wheel and crown radii.
     pub geometry: Geometry,
     /// Rear frame: main frame, rider and rear wheel as one rigid body.
     pub rear_frame: Frame,
     /// Front frame: fork, handlebar and front wheel as one rigid body.
     pub front_frame: Frame,
+    /// The wheels' masses and spin and diametral inertias (`[wheels.rear]`,
+    /// `[wheels.front]`).
     pub wheels: Axle<Wheel>,
+    /// The flywheel geared to each wheel (eq. 42, Tfly).
     pub flywheels: Axle<Flywheel>,
+    /// The steering damper (eq. 5).
     pub steering: Steering,
+    /// Aerodynamic drag and where it acts.
     pub aero: Aero,
+    /// Each tire's law coefficients (eqs. 18–25).
     pub tires: Axle<TireParams>,
+    /// How the drive torque is shared between the wheels (ξ).
     pub drive: Drive,
     /// Multibody split, suspensions and tire extras (optional; only the
     /// multibody model reads it).

@@ -31,7 +31,9 @@ const SUPER: &str = "super";
 /// One file of the emitted folder: its name inside the folder and its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct File {
+    /// File name inside the folder (`mod.rs`, `sizes.rs`, `part1.rs`, …).
     pub name: String,
+    /// The file's full Rust source.
     pub text: String,
 }
 

@@ -21,30 +21,55 @@ use std::collections::HashMap;
 /// Unary operations, named as the `f64` methods they emit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Un {
+    /// −x (emitted as a prefix minus).
     Neg,
+    /// |x|.
     Abs,
+    /// Sign of x as `f64::signum`: 1 for +0, −1 for −0, NaN for NaN.
     Signum,
+    /// 1/x.
     Recip,
+    /// √x.
     Sqrt,
+    /// ∛x.
     Cbrt,
+    /// eˣ.
     Exp,
+    /// 2ˣ.
     Exp2,
+    /// eˣ − 1, accurate near x = 0.
     ExpM1,
+    /// Natural logarithm ln x.
     Ln,
+    /// ln(1 + x), accurate near x = 0.
     Ln1p,
+    /// Base-2 logarithm log₂ x.
     Log2,
+    /// Base-10 logarithm log₁₀ x.
     Log10,
+    /// sin x (x in radians).
     Sin,
+    /// cos x (x in radians).
     Cos,
+    /// tan x (x in radians).
     Tan,
+    /// Arcsine, in [−π/2, π/2] [rad].
     Asin,
+    /// Arccosine, in [0, π] [rad].
     Acos,
+    /// Arctangent, in (−π/2, π/2) [rad].
     Atan,
+    /// Hyperbolic sine.
     Sinh,
+    /// Hyperbolic cosine.
     Cosh,
+    /// Hyperbolic tangent.
     Tanh,
+    /// Inverse hyperbolic sine.
     Asinh,
+    /// Inverse hyperbolic cosine.
     Acosh,
+    /// Inverse hyperbolic tangent.
     Atanh,
 }
 
@@ -117,13 +142,21 @@ impl Un {
 /// Binary operations.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Bin {
+    /// a + b.
     Add,
+    /// a − b.
     Sub,
+    /// a · b.
     Mul,
+    /// a / b.
     Div,
+    /// a % b: the remainder of truncated division, with the sign of a.
     Rem,
+    /// `a.atan2(b)`: the four-quadrant angle of the point (b, a), in [−π, π] [rad].
     Atan2,
+    /// a raised to the real power b.
     Powf,
+    /// `a.log(b)`: the logarithm of a in base b.
     Log,
 }
 
@@ -155,8 +188,11 @@ pub enum Op {
     Var(u32),
     /// Parameter `k[i]`.
     Const(u32),
+    /// A unary operation on a node.
     Un(Un, u32),
+    /// A binary operation on two nodes (a, b), in that order.
     Bin(Bin, u32, u32),
+    /// A node raised to an integer power (`f64::powi`).
     Powi(u32, i32),
 }
 
@@ -225,7 +261,10 @@ impl Tape {
 /// place name and node.
 #[derive(Debug, Clone)]
 pub struct Recording {
+    /// The recorded graph.
     pub tape: Tape,
+    /// Every output scalar: its place in the output struct (e.g.
+    /// `mass[0][1]`, as written after `out.`) and its node.
     pub outputs: Vec<(String, u32)>,
 }
 
@@ -284,7 +323,9 @@ fn with<R>(f: impl FnOnce(&mut Tape) -> R) -> R {
 /// A recorded scalar: its node on this thread's tape and its value.
 #[derive(Debug, Clone, Copy)]
 pub struct Expr {
+    /// Node id on this thread's tape.
     pub id: u32,
+    /// Value at the recording point (same unit as the quantity it stands for).
     pub val: f64,
 }
 
