@@ -57,7 +57,7 @@ fn simulate(manoeuvre: &Path, out: &Path, args: &[&str]) -> (serde_json::Value, 
 fn every_catalogue_model_runs_by_name_and_the_summary_names_it() {
     let s = Scratch::new("catalogue-names");
     let m = short_manoeuvre(s.path());
-    for id in ModelId::ALL {
+    for &id in ModelId::ALL {
         let out = s.path().join(id.name());
         let (summary, csv) = simulate(&m, &out, &["--model", id.name()]);
         assert_eq!(summary["model"], id.name());

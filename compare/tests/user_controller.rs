@@ -59,7 +59,7 @@ fn assert_same_samples(a: &RunResult, b: &RunResult, what: &str) {
 fn a_user_controller_and_the_step_plant_repeat_the_built_in_run_on_every_model() {
     let v = vehicle();
     let m = Manoeuvre::from_toml_str(OPEN_LOOP, Path::new("open.toml")).unwrap();
-    for id in ModelId::ALL {
+    for &id in ModelId::ALL {
         let built_in = catalogue::run(id, &v, &Setup::default(), &m, &mut |_| {}).unwrap();
         assert_eq!(built_in.status, STATUS_OK, "{id}");
         let mut user = open_loop;
@@ -130,7 +130,7 @@ fn a_user_speed_hold_keeps_the_speed_on_every_model() {
             None,
         )
     };
-    for id in ModelId::ALL {
+    for &id in ModelId::ALL {
         let speed_after = |c: &mut dyn Controller| {
             let r = catalogue::with_plant(id, &v, &Setup::default(), &m, |p| {
                 run::run_controller(p, &m, c, |_| {})

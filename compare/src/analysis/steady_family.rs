@@ -25,7 +25,7 @@ pub const FAMILY_DURATION_S: f64 = 60.0;
 pub const FAMILY_WINDOW_S: f64 = 20.0;
 
 /// The family in table order: every model of the catalogue.
-pub const MEMBERS: [ModelId; ModelId::ALL.len()] = ModelId::ALL;
+pub const MEMBERS: &[ModelId] = ModelId::ALL;
 
 /// A mean over the averaging window with its spread.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -120,3 +120,39 @@ pub fn run_observed(
         run::run_observed(plant, manoeuvre, observer)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fixture(rel: &str) -> std::path::PathBuf {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../fixtures")
+            .join(rel)
+    }
+
+    /// Reference: issue 18's promise that adding a model is one arm. The
+    /// unit-test-only `ModelId::Throwaway` is its variant, its `ALL` entry and
+    /// its `spec` arm, nothing else; it is found by name, built and run by the
+    /// one path every command takes, and its arm's physics is what runs (the
+    /// load transfer moves its roll off the paper model's). Bug caught: a
+    /// list of models written outside the catalogue, or a build path that
+    /// ignores a model's own set-up.
+    #[test]
+    fn a_throwaway_model_needs_nothing_but_its_arm() {
+        let v = Vehicle::from_file(fixture("vehicles/paper_awd.toml")).unwrap();
+        let m = Manoeuvre::from_file(fixture("manoeuvres/lean_right_3s.toml")).unwrap();
+        let id = ModelId::from_name("throwaway").unwrap();
+        assert_eq!(id, ModelId::Throwaway);
+        assert!(ModelId::names().contains(&"throwaway"));
+        let mine = run(id, &v, &Setup::default(), &m, &mut |_| {}).unwrap();
+        let paper = run(ModelId::Symbolic, &v, &Setup::default(), &m, &mut |_| {}).unwrap();
+        assert!(mine.is_ok() && paper.is_ok(), "{:?}", mine.failure);
+        assert_eq!(mine.samples.len(), paper.samples.len());
+        let last = |r: &RunResult| r.samples.last().unwrap().observation.roll;
+        assert!(
+            (last(&mine) - last(&paper)).abs() > 1e-6,
+            "the throwaway's own options did not reach the run"
+        );
+    }
+}

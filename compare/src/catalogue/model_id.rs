@@ -29,6 +29,11 @@ pub enum ModelId {
     /// The full multibody machine: suspensions, toroidal tires, PAC-MC
     /// combined slip with relaxation, dynamic loads.
     Multibody,
+    /// A throwaway model that exists only in this crate's unit tests: the
+    /// demonstration that adding a model is its variant, its `ALL` entry and
+    /// its `spec` arm, nothing else (issue 18).
+    #[cfg(test)]
+    Throwaway,
 }
 
 /// How a model's engine is set up.
@@ -106,7 +111,7 @@ fn same(thin: Options) -> Options {
 
 impl ModelId {
     /// Every model, in declaration (family-table) order.
-    pub const ALL: [ModelId; 7] = [
+    pub const ALL: &[ModelId] = &[
         ModelId::Symbolic,
         ModelId::MultibodyEquivalent,
         ModelId::SymbolicThinMx,
@@ -114,6 +119,8 @@ impl ModelId {
         ModelId::MultibodyTorusEquivalent,
         ModelId::SymbolicToroidal,
         ModelId::Multibody,
+        #[cfg(test)]
+        ModelId::Throwaway,
     ];
 
     /// The catalogue entry: **the one place a model is defined**.
@@ -154,6 +161,15 @@ impl ModelId {
                 physics: "toroidal tires, suspensions, PAC-MC, relaxation, dynamic loads",
                 setup: Setup::Multibody(multibody::Config::default),
             },
+            #[cfg(test)]
+            ModelId::Throwaway => Spec {
+                name: "throwaway",
+                physics: "thin discs with the quasi-static load transfer, 7 DOF",
+                setup: Setup::Symbolic(|thin| Options {
+                    loads: symbolic::LoadModel::QuasiStaticTransfer,
+                    ..thin
+                }),
+            },
         }
     }
 
@@ -175,7 +191,8 @@ impl ModelId {
     /// The model of a name.
     pub fn from_name(name: &str) -> Result<Self, UnknownModel> {
         Self::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .find(|m| m.name() == name)
             .ok_or_else(|| UnknownModel {
                 name: name.to_string(),
@@ -234,7 +251,7 @@ mod tests {
     /// `ALL` (every list derives from it) or two models sharing a name.
     #[test]
     fn all_lists_every_variant_once_by_a_unique_name() {
-        assert_eq!(ModelId::ALL.len(), ModelId::Multibody as usize + 1);
+        assert_eq!(ModelId::ALL.len(), ModelId::Throwaway as usize + 1);
         for (i, m) in ModelId::ALL.iter().enumerate() {
             assert_eq!(*m as usize, i, "{m} out of declaration order");
             assert_eq!(ModelId::from_name(m.name()), Ok(*m));
