@@ -62,8 +62,28 @@ pub enum TrimError {
     },
     #[error("the solution found is no steady turn (roll {roll_} rad, steer {steer_} rad)", roll_ = vehicle::fmt_value(*.roll), steer_ = vehicle::fmt_value(*.steer))]
     Unphysical { roll: f64, steer: f64 },
-    #[error("Newton did not converge in {iterations} iterations (residual {residual_})", residual_ = vehicle::fmt_value(*.residual))]
-    NoConvergence { iterations: usize, residual: f64 },
+    #[error("Newton did not converge in {iterations} iterations (residual {residual_}): {why} at roll {roll_} rad, steer {steer_} rad", residual_ = vehicle::fmt_value(*.residual), roll_ = vehicle::fmt_value(*.roll), steer_ = vehicle::fmt_value(*.steer))]
+    NoConvergence {
+        iterations: usize,
+        residual: f64,
+        /// What stopped Newton: its iteration budget, a singular Jacobian
+        /// or no finite trial along the step.
+        why: NewtonStop,
+        /// Roll and steer of the last iterate [rad].
+        roll: f64,
+        steer: f64,
+    },
+}
+
+/// What stopped a Newton solve short of convergence.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum NewtonStop {
+    #[error("iteration budget spent")]
+    Budget,
+    #[error("singular Jacobian")]
+    Singular,
+    #[error("no finite trial along the step")]
+    NotFinite,
 }
 
 /// Newton iteration limit.
@@ -76,6 +96,12 @@ pub const TOLERANCE: f64 = 1e-9;
 /// one ulp in every unknown makes), so stiff tires (B·C·D ≈ 1e8, whose
 /// floor is ≈ 1e-8) converge too [-].
 pub const ROUNDOFF_FACTOR: f64 = 64.0;
+
+/// Yaw-rate steps of the continuation that [`solve`] falls back on when
+/// Newton from the kinematic start fails: the trims at (k / n) ψ̇ for
+/// k = 1..n, each started from the one before (k = 1 from the kinematic
+/// start), so the last is the target's [-].
+pub const CONTINUATION_STEPS: usize = 8;
 
 /// Smallest fraction of a Newton step the backtracking tries [-].
 pub const MIN_STEP_FRACTION: f64 = 1e-3;
@@ -145,8 +171,80 @@ fn check(field: &'static str, value: f64, ok: bool, rule: &'static str) -> Resul
     }
 }
 
-/// Solve the steady turn by Newton with exact (AD) Jacobians.
-pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
+/// The kinematic turn: lean atan(V r / g), steer w r / (V cos ε), the
+/// sideslip velocity b r, rolling wheels and the drive torque of the drag.
+fn kinematic_start(model: &Model, target: &TrimTarget) -> [f64; N] {
+    let v = model.vehicle();
+    let g = &v.geometry;
+    let (speed, r) = (target.speed, target.yaw_rate);
+    let drag = 0.5 * v.aero.air_density * v.aero.drag_area * speed * speed;
+    [
+        (speed * r / v.gravity).atan(),
+        v.wheelbase() * r / (speed * g.caster.cos()),
+        g.b * r,
+        -speed / g.rear_radius,
+        -speed / g.front_radius,
+        0.0,
+        drag * g.rear_radius,
+    ]
+}
+
+/// Newton with exact (AD) Jacobians and backtracking from `z`, within
+/// [`MAX_ITERATIONS`]: the unknowns, the iterations and the residual norm.
+fn newton(
+    model: &Model,
+    target: &TrimTarget,
+    mut z: [f64; N],
+) -> Result<([f64; N], usize, f64), TrimError> {
+    let mut res = residual(model, target, &z);
+    let mut norm = res.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut iterations = 0;
+    let fail = |why, iterations, residual, z: &[f64; N]| TrimError::NoConvergence {
+        iterations,
+        residual,
+        why,
+        roll: z[0],
+        steer: z[1],
+    };
+    loop {
+        let zd: [DualSVec64<N>; N] =
+            std::array::from_fn(|i| DualSVec64::from_re(z[i]).derivative(i));
+        let rd = residual(model, target, &zd);
+        let jac = SMatrix::<f64, N, N>::from_fn(|i, j| rd[i].eps.0.map_or(0.0, |e| e[j]));
+        if norm <= tolerance(&jac, &z) {
+            return Ok((z, iterations, norm));
+        }
+        if iterations == MAX_ITERATIONS {
+            return Err(fail(NewtonStop::Budget, iterations, norm, &z));
+        }
+        iterations += 1;
+        let b = SVector::<f64, N>::from_fn(|i, _| -res[i]);
+        let Some(step) = jac.lu().solve(&b) else {
+            return Err(fail(NewtonStop::Singular, iterations, norm, &z));
+        };
+        // Backtracking keeps Newton inside the tire law's range far from the guess.
+        let mut alpha = 1.0;
+        loop {
+            let trial: [f64; N] = std::array::from_fn(|i| z[i] + alpha * step[i]);
+            let rt = residual(model, target, &trial);
+            let nt = rt.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if nt.is_finite() && (nt < norm || alpha < MIN_STEP_FRACTION) {
+                z = trial;
+                res = rt;
+                norm = nt;
+                break;
+            }
+            if alpha < MIN_STEP_FRACTION {
+                // Every trial non-finite: the line search has its budget too.
+                return Err(fail(NewtonStop::NotFinite, iterations, norm, &z));
+            }
+            alpha *= 0.5;
+        }
+    }
+}
+
+/// The target's fields in their ranges, or the first that is not.
+fn validate(target: &TrimTarget) -> Result<(), TrimError> {
     check(
         "speed",
         target.speed,
@@ -164,72 +262,52 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
         target.front_split,
         (0.0..=1.0).contains(&target.front_split),
         "must lie in [0, 1]",
-    )?;
-    let v = model.vehicle();
-    let g = &v.geometry;
-    let (speed, r) = (target.speed, target.yaw_rate);
-    let drag = 0.5 * v.aero.air_density * v.aero.drag_area * speed * speed;
-    // Start from the kinematic turn: lean atan(V r / g), steer w r / (V cos ε).
-    let mut z = [
-        (speed * r / v.gravity).atan(),
-        v.wheelbase() * r / (speed * g.caster.cos()),
-        g.b * r,
-        -speed / g.rear_radius,
-        -speed / g.front_radius,
-        0.0,
-        drag * g.rear_radius,
-    ];
-    let mut res = residual(model, target, &z);
-    let mut norm = res.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let mut iterations = 0;
-    loop {
-        let zd: [DualSVec64<N>; N] =
-            std::array::from_fn(|i| DualSVec64::from_re(z[i]).derivative(i));
-        let rd = residual(model, target, &zd);
-        let jac = SMatrix::<f64, N, N>::from_fn(|i, j| rd[i].eps.0.map_or(0.0, |e| e[j]));
-        if norm <= tolerance(&jac, &z) {
-            break;
-        }
-        if iterations == MAX_ITERATIONS {
-            return Err(TrimError::NoConvergence {
-                iterations,
-                residual: norm,
-            });
-        }
-        iterations += 1;
-        let b = SVector::<f64, N>::from_fn(|i, _| -res[i]);
-        let step = jac.lu().solve(&b).ok_or(TrimError::NoConvergence {
-            iterations,
-            residual: norm,
-        })?;
-        // Backtracking keeps Newton inside the tire law's range far from the guess.
-        let mut alpha = 1.0;
-        loop {
-            let trial: [f64; N] = std::array::from_fn(|i| z[i] + alpha * step[i]);
-            let rt = residual(model, target, &trial);
-            let nt = rt.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if nt.is_finite() && (nt < norm || alpha < MIN_STEP_FRACTION) {
-                z = trial;
-                res = rt;
-                norm = nt;
-                break;
+    )
+}
+
+/// Solve the steady turn by Newton with exact (AD) Jacobians from the
+/// kinematic start, and when that fails by the continuation in yaw rate
+/// ([`CONTINUATION_STEPS`]); `iterations` are the last Newton solve's.
+pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
+    validate(target)?;
+    solve_with(model, target, true)
+}
+
+/// [`solve`] without the continuation: Newton from the kinematic start
+/// only (what [`solve`] tries first; its failure names why and where).
+pub fn solve_direct(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
+    validate(target)?;
+    solve_with(model, target, false)
+}
+
+fn solve_with(model: &Model, target: &TrimTarget, continuation: bool) -> Result<Trim, TrimError> {
+    let mut found = newton(model, target, kinematic_start(model, target));
+    if continuation && matches!(found, Err(TrimError::NoConvergence { .. })) {
+        // The kinematic start is the point-mass lean; the toroidal model
+        // leans further (4.8° more at 45° and 15 m/s), and Newton from there
+        // wanders to a steer past 1.2 rad where the front contact has no
+        // solution (38°-45°, issue 19): follow the family up in yaw rate.
+        let mut z = None;
+        for k in 1..CONTINUATION_STEPS {
+            let step = TrimTarget {
+                yaw_rate: target.yaw_rate * k as f64 / CONTINUATION_STEPS as f64,
+                ..*target
+            };
+            let from = z.unwrap_or_else(|| kinematic_start(model, &step));
+            match newton(model, &step, from) {
+                Ok((zk, _, _)) => z = Some(zk),
+                Err(e) => {
+                    z = None;
+                    found = Err(e);
+                    break;
+                }
             }
-            if alpha < MIN_STEP_FRACTION {
-                // Every trial non-finite: the line search has its budget too.
-                return Err(TrimError::NoConvergence {
-                    iterations,
-                    residual: norm,
-                });
-            }
-            alpha *= 0.5;
         }
-        if !norm.is_finite() {
-            return Err(TrimError::NoConvergence {
-                iterations,
-                residual: norm,
-            });
+        if let Some(z) = z {
+            found = newton(model, target, z);
         }
     }
+    let (z, iterations, norm) = found?;
     // Newton can land on a root no machine rides (a steer past the lock at
     // walking pace): refuse it rather than report it.
     let physical = z.iter().all(|x| x.is_finite())
@@ -242,6 +320,7 @@ pub fn solve(model: &Model, target: &TrimTarget) -> Result<Trim, TrimError> {
             steer: z[1],
         });
     }
+    let (speed, r) = (target.speed, target.yaw_rate);
     let (q, qd) = state_of(target, &z);
     let state = State { q, qd };
     let (tau_rear, tau_front) = vehicle::split_drive(z[6], target.front_split);

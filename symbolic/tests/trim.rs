@@ -6,7 +6,7 @@ mod common;
 use common::model;
 use symbolic::Options;
 use symbolic::balance::detail;
-use symbolic::trim::{TrimError, TrimTarget, solve};
+use symbolic::trim::{TrimError, TrimTarget, solve, solve_direct};
 
 const PAPER_TURN: TrimTarget = TrimTarget {
     speed: 15.0,
@@ -201,5 +201,60 @@ fn implausible_trims_warn_with_their_amounts() {
         w.iter()
             .any(|w| w.contains("front tire's overturning moment")),
         "{w:?}"
+    );
+}
+
+/// The suite's toroidal model (exact front contact, quasi-static load
+/// transfer) on the calibrated vehicle at the roll sweep's leans, 15 m/s
+/// (issue 19). Reference: Newton from the point-mass lean fails from 38° up
+/// (it wanders to a steer past 1.2 rad, where the front contact has no
+/// solution, measured with `solve_direct`), so `solve` follows the family
+/// up in yaw rate; where both converge the two must be the same root (to
+/// 1e-9 rad), and every trim must satisfy the Newton–Euler balances
+/// (eqs. 29–31, independent of the Lagrangian) to 1e-6. Bug caught: the
+/// trim failing at 40° and 45° (the sweep's missing rows), or a
+/// continuation that lands on another branch than the direct solve.
+#[test]
+fn toroidal_trim_converges_to_45_degrees_and_matches_the_direct_solve() {
+    let m = model(Options {
+        loads: symbolic::LoadModel::QuasiStaticTransfer,
+        ..Options::toroidal()
+    });
+    let g = m.vehicle().gravity;
+    let mut direct_failed = false;
+    for lean_deg in [30.0, 35.0, 40.0, 45.0_f64] {
+        let target = TrimTarget {
+            speed: 15.0,
+            yaw_rate: g * lean_deg.to_radians().tan() / 15.0,
+            front_split: 0.0,
+        };
+        let t = solve(&m, &target).expect("trim converges");
+        let b = detail(&m, &t.state, &t.inputs).balance;
+        assert!(
+            b.force_n < 1e-6 && b.moment_nm < 1e-6 && b.power_w < 1e-6,
+            "{lean_deg}°: balances {b:?}"
+        );
+        // The torus leans further than the point mass, never less.
+        assert!(
+            t.roll > lean_deg.to_radians(),
+            "{lean_deg}°: roll {}",
+            t.roll
+        );
+        match solve_direct(&m, &target) {
+            Ok(d) => assert!(
+                (d.roll - t.roll).abs() < 1e-9 && (d.steer - t.steer).abs() < 1e-9,
+                "{lean_deg}°: direct ({}, {}) vs solve ({}, {})",
+                d.roll,
+                d.steer,
+                t.roll,
+                t.steer
+            ),
+            Err(TrimError::NoConvergence { .. }) => direct_failed = true,
+            Err(e) => panic!("{lean_deg}°: {e}"),
+        }
+    }
+    assert!(
+        direct_failed,
+        "the continuation was never needed: the test tests nothing"
     );
 }
