@@ -15,4 +15,5 @@ pub mod slip_comparison;
 pub mod slip_metrics;
 pub mod steady_family;
 pub mod steady_turn;
+pub mod sweep_diagnosis;
 pub mod trim_report;

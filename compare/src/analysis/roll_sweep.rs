@@ -12,7 +12,8 @@ use serde::{Deserialize, Serialize};
 use symbolic::Options;
 use vehicle::Vehicle;
 
-use crate::analysis::steady_family::{FamilyRow, multibody_row, operating_point, symbolic_row};
+use crate::analysis::steady_family::{FamilyRow, multibody_run, operating_point, symbolic_row};
+use crate::analysis::sweep_diagnosis::{LossDiagnosis, diagnose, trim_friction_use};
 use crate::catalogue::{Engine, ModelId};
 use crate::scenario::manoeuvre::Manoeuvre;
 use crate::scenario::profile::Profile;
@@ -46,6 +47,10 @@ pub struct SweepPoint {
     pub yaw_rate_radps: f64,
     /// One row per [`SWEEP_MODELS`] member, in that order.
     pub rows: Vec<FamilyRow>,
+    /// Why the full machine's row failed, measured
+    /// ([`crate::analysis::sweep_diagnosis`]); `None` when it is `ok`.
+    #[serde(default)]
+    pub diagnosis: Option<LossDiagnosis>,
 }
 
 impl SweepPoint {
@@ -65,7 +70,7 @@ impl SweepPoint {
 
 /// The steady turn `steady_turn` at yaw rate `yaw_rate` [rad/s], its
 /// yaw-rate target ramped over [`RAMP_DURATION_S`].
-fn turn_at(steady_turn: &Manoeuvre, yaw_rate: f64) -> Manoeuvre {
+pub fn turn_at(steady_turn: &Manoeuvre, yaw_rate: f64) -> Manoeuvre {
     let mut m = steady_turn.clone();
     if let Some(y) = m.rider.yaw_rate.as_mut() {
         y.target = Profile::Ramp {
@@ -94,14 +99,20 @@ pub fn roll_sweep(
     let jobs: Vec<(usize, ModelId)> = (0..SWEEP_LEANS_DEG.len())
         .flat_map(|i| SWEEP_MODELS.map(|m| (i, m)))
         .collect();
-    let rows: Vec<FamilyRow> = jobs
+    let rows: Vec<(FamilyRow, Option<LossDiagnosis>)> = jobs
         .par_iter()
         .map(|&(i, member)| {
             let yaw_rate = yaw(SWEEP_LEANS_DEG[i]);
             match member.engine(thin) {
-                Engine::Symbolic(o) => symbolic_row(vehicle, member, o, (speed, yaw_rate)),
+                Engine::Symbolic(o) => (symbolic_row(vehicle, member, o, (speed, yaw_rate)), None),
                 Engine::Multibody(c) => {
-                    multibody_row(vehicle, member, &c, &turn_at(steady_turn, yaw_rate))
+                    let (row, run) =
+                        multibody_run(vehicle, member, &c, &turn_at(steady_turn, yaw_rate));
+                    let failed = row.status != crate::run::STATUS_OK;
+                    let diagnosis = run
+                        .filter(|_| failed)
+                        .map(|r| diagnose(&r, steady_friction_use(vehicle, thin, speed, yaw_rate)));
+                    (row, diagnosis)
                 }
             }
         })
@@ -110,14 +121,33 @@ pub fn roll_sweep(
     Some(
         SWEEP_LEANS_DEG
             .iter()
-            .map(|&lean_deg| SweepPoint {
-                lean_deg,
-                speed_mps: speed,
-                yaw_rate_radps: yaw(lean_deg),
-                rows: rows.by_ref().take(SWEEP_MODELS.len()).collect(),
+            .map(|&lean_deg| {
+                let (rows, diagnoses): (Vec<_>, Vec<_>) =
+                    rows.by_ref().take(SWEEP_MODELS.len()).unzip();
+                SweepPoint {
+                    lean_deg,
+                    speed_mps: speed,
+                    yaw_rate_radps: yaw(lean_deg),
+                    rows,
+                    diagnosis: diagnoses.into_iter().flatten().next(),
+                }
             })
             .collect(),
     )
+}
+
+/// The friction use of the toroidal trim at (speed, yaw rate), the steady
+/// turn the full machine was asked to hold; `None` if it does not trim.
+fn steady_friction_use(vehicle: &Vehicle, thin: Options, speed: f64, yaw_rate: f64) -> Option<f64> {
+    let options = ModelId::SymbolicToroidal.symbolic_options(thin)?;
+    let model = symbolic::Model::new(vehicle, options);
+    let target = symbolic::trim::TrimTarget {
+        speed,
+        yaw_rate,
+        front_split: vehicle.drive.front_split,
+    };
+    let trim = symbolic::trim::solve(&model, &target).ok()?;
+    Some(trim_friction_use(vehicle, &trim))
 }
 
 #[cfg(test)]
@@ -159,6 +189,7 @@ mod tests {
                 row(ModelId::SymbolicToroidal, 0.2, "trim failed: x"),
                 row(ModelId::Multibody, 0.11, crate::run::STATUS_OK),
             ],
+            diagnosis: None,
         };
         let roll = |r: &FamilyRow| r.roll_rad.map(|s| s.mean);
         assert_eq!(p.error(ModelId::Symbolic, roll), Some(0.08 - 0.11));

@@ -140,6 +140,17 @@ pub(crate) fn multibody_row(
     config: &multibody::Config,
     manoeuvre: &Manoeuvre,
 ) -> FamilyRow {
+    multibody_run(vehicle, member, config, manoeuvre).0
+}
+
+/// [`multibody_row`] with the run it was taken from (`None` when the
+/// machine could not be built).
+pub(crate) fn multibody_run(
+    vehicle: &Vehicle,
+    member: ModelId,
+    config: &multibody::Config,
+    manoeuvre: &Manoeuvre,
+) -> (FamilyRow, Option<RunResult>) {
     let mut row = empty_row(member, "closed_loop_run");
     let mut m = manoeuvre.clone();
     m.duration_s = m.duration_s.max(FAMILY_DURATION_S);
@@ -147,13 +158,13 @@ pub(crate) fn multibody_row(
         Ok(p) => p,
         Err(e) => {
             row.status = format!("not started: {e}");
-            return row;
+            return (row, None);
         }
     };
     let result: RunResult = run(&mut plant, &m, vehicle.drive.front_split);
     if !result.is_ok() {
         row.status = result.status.clone();
-        return row;
+        return (row, Some(result));
     }
     let from = m.duration_s - FAMILY_WINDOW_S;
     let s = &result.samples;
@@ -164,7 +175,7 @@ pub(crate) fn multibody_row(
     row.yaw_rate_radps = steady(s, from, |x| x.observation.yaw_rate);
     row.speed_mps = steady(s, from, |x| x.observation.speed);
     row.status = crate::run::STATUS_OK.to_string();
-    row
+    (row, Some(result))
 }
 
 /// The family table for `vehicle` at the operating point of the closed-loop

@@ -114,6 +114,29 @@ fn sweep_table(points: &[SweepPoint], o: &mut String) {
     }
 }
 
+/// The full machine's failed rows with their measured reasons.
+fn losses(points: &[SweepPoint], o: &mut String) {
+    let failed: Vec<_> = points
+        .iter()
+        .filter_map(|p| Some((p.lean_deg, p.diagnosis.as_ref()?)))
+        .collect();
+    if failed.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        o,
+        "\nWhere `{MULTIBODY}` has no row, why (measured by \
+         `compare::analysis::sweep_diagnosis`: the friction use of the toroidal \
+         trim of the same turn, and the roll swing about its trend over the \
+         {w} s before the failure against {w} s ending {g} s earlier):\n",
+        w = crate::analysis::sweep_diagnosis::WINDOW_S,
+        g = crate::analysis::sweep_diagnosis::WINDOW_GAP_S,
+    );
+    for (lean, d) in failed {
+        let _ = writeln!(o, "- {lean}°: {}", d.sentence());
+    }
+}
+
 /// The section, empty when the suite has neither the comparisons nor the sweep.
 pub fn width_markdown(s: &SuiteSummary) -> String {
     let mut o = String::new();
@@ -145,6 +168,7 @@ pub fn width_markdown(s: &SuiteSummary) -> String {
             p.speed_mps
         );
         sweep_table(&s.roll_sweep, &mut o);
+        losses(&s.roll_sweep, &mut o);
         let _ = writeln!(o, "\n![roll sweep]({FIGURES_DIR}/{ROLL_SWEEP_FIGURE}.svg)");
     }
     o
