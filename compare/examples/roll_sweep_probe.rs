@@ -22,6 +22,35 @@ fn main() -> Result<()> {
             .and_then(|i| args.get(i + 1).cloned())
             .unwrap_or_else(|| d.to_string())
     };
+    if args.iter().any(|a| a == "--sweep") {
+        let vehicle = Vehicle::from_file(arg("--vehicle", "fixtures/vehicles/paper_awd.toml"))?;
+        let m = Manoeuvre::from_file("fixtures/manoeuvres/steady_turn.toml")?;
+        let points = compare::analysis::roll_sweep::roll_sweep(
+            &vehicle,
+            &m,
+            compare::suite::config::workbench_symbolic_options(),
+        )
+        .expect("steady turn has both loops");
+        for p in &points {
+            for r in &p.rows {
+                let deg = |x: Option<compare::analysis::steady_family::Steady>| {
+                    x.map_or("-".to_string(), |s| format!("{:.3}", s.mean.to_degrees()))
+                };
+                println!(
+                    "{:>4} {:<18} roll {:>8} steer {:>7} {}",
+                    p.lean_deg,
+                    r.model,
+                    deg(r.roll_rad),
+                    deg(r.steer_rad),
+                    r.status
+                );
+            }
+            if let Some(d) = &p.diagnosis {
+                println!("{:>4} diagnosis: {}", p.lean_deg, d.sentence());
+            }
+        }
+        return Ok(());
+    }
     if args.iter().any(|a| a == "--trims") {
         let vehicle = Vehicle::from_file(arg("--vehicle", "fixtures/vehicles/paper_awd.toml"))?;
         {
