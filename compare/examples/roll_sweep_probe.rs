@@ -1,9 +1,16 @@
-//! Roll-sweep probe (issue 19): the full machine's closed-loop steady turn
-//! at one point-mass lean, printing the tires' loads, friction use and slips
-//! over time, to see why a large-lean turn loses a tire.
+//! Roll-sweep probe (issue 19): the closed-loop steady turn at one
+//! point-mass lean, printing the tires' loads, friction use and slips over
+//! time, to see why a large-lean turn is lost (docs/overturning-width.md,
+//! "The limit of the sweep").
 //!
 //! ```sh
-//! cargo run -p compare --example roll_sweep_probe -- --lean 30 [--ramp 10] [--every 1]
+//! cargo run -p compare --example roll_sweep_probe -- --lean 30 [--ramp 10] [--every 1] \
+//!     [--duration 60] [--model multibody|symbolic_toroidal|...] [--kp 50 --ki 150] \
+//!     [--kd K]            # a roll-rate damper added to the rider [N m s/rad]
+//!     [--roll-target DEG] # a roll PID (--rkp, --rki, --rkd) instead of the yaw-rate loop
+//!     [--rigid] [--norelax]
+//! cargo run -p compare --example roll_sweep_probe -- --sweep   # the suite's roll sweep
+//! cargo run -p compare --example roll_sweep_probe -- --trims   # pitch solves and trims, 5°-45°
 //! ```
 
 use anyhow::Result;
