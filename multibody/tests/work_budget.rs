@@ -104,3 +104,84 @@ fn a_run_past_its_work_budget_ends_over_budget() {
         other => panic!("expected over_budget, got {other:?}"),
     }
 }
+
+/// The Whipple benchmark bicycle (`fixtures/vehicles/benchmark_bicycle.toml`)
+/// on moment-free tires of slip stiffness `k` = B C D [N].
+fn benchmark(k: f64) -> vehicle::Vehicle {
+    let mut v = vehicle::Vehicle::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../fixtures/vehicles/benchmark_bicycle.toml"
+    ))
+    .expect("benchmark vehicle");
+    for t in [&mut v.tires.rear, &mut v.tires.front] {
+        t.bx = k / (t.cx * t.dx);
+        t.by = k / (t.cy * t.dy);
+    }
+    v
+}
+
+/// The number after `before` in `msg`, up to the next space.
+fn number_after(msg: &str, before: &str) -> f64 {
+    msg.split(before)
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no number after {before:?} in {msg}"))
+}
+
+/// Reference: explicit Euler on the steady-slip damper c = K/|vx| over the
+/// rear wheel's spin mass m = I/R² (the benchmark's lightest, 0.12 / 0.3²
+/// kg) is stable for h < 2 m |vx| / K and free of overshoot for h ≤
+/// m |vx| / K (`chatter::STIFFNESS_STEP_SAFETY` = 1), so `budget` substeps
+/// of `dt` take K ≤ budget m |vx| / dt and K needs dt ≤ budget m |vx| / K,
+/// by hand from the file's inertia and radius, not the tire law. Bug
+/// caught (issue 23, item 3): the benchmark at K = 1e8 settling for minutes
+/// or chattering instead of a refusal that names the stiffness the step
+/// takes and the step the stiffness needs; printed limits that do not
+/// separate the accepted starts from the refused ones.
+#[test]
+fn a_stiffness_past_the_step_is_refused_with_the_stiffness_and_step_it_can_take() {
+    const K: f64 = 1e8;
+    const AT: f64 = 5.0;
+    let config = Config::equivalent();
+    let start = |v: &vehicle::Vehicle, c: &Config| {
+        let mut m = Machine::new(v, c)?;
+        m.set_straight_running(AT);
+        m.check_step_cost()
+    };
+    let v = benchmark(K);
+    let msg = start(&v, &config).err().expect("refused").to_string();
+    assert!(msg.contains("wheels.rear.spin_inertia"), "{msg}");
+    let k_max = number_after(&msg, "slip stiffness of at most ");
+    let dt_max = number_after(&msg, "needs dt_s ≤ ");
+    let spin_mass = v.wheels.rear.spin_inertia / v.geometry.rear_radius.powi(2);
+    let hand_k = MAX_SUBSTEPS_PER_STEP * spin_mass * AT / config.dt_s;
+    let hand_dt = MAX_SUBSTEPS_PER_STEP * spin_mass * AT / K;
+    assert!(
+        (k_max / hand_k - 1.0).abs() < 1e-3,
+        "{k_max} vs {hand_k} by hand"
+    );
+    // The machine's stiffness is the law's central difference over ±1e-6
+    // slip (`chatter::STIFFNESS_PROBE_SLIP`); at B = 2e5 that chord of
+    // D sin(C atan(B λ)) lies 1.3 % below B C D, the small-slip stiffness.
+    assert!(
+        (dt_max / hand_dt - 1.0).abs() < 2e-2,
+        "{dt_max} vs {hand_dt} by hand"
+    );
+    // The limits separate: a stiffness below the printed one starts, above
+    // it is refused; likewise the step at K = 1e8.
+    assert!(
+        start(&benchmark(0.95 * k_max), &config).is_ok(),
+        "below K max"
+    );
+    assert!(
+        start(&benchmark(1.05 * k_max), &config).is_err(),
+        "above K max"
+    );
+    let at_dt = |dt_s: f64| Config {
+        dt_s,
+        ..Config::equivalent()
+    };
+    assert!(start(&v, &at_dt(0.95 * dt_max)).is_ok(), "below dt max");
+    assert!(start(&v, &at_dt(1.05 * dt_max)).is_err(), "above dt max");
+}

@@ -8,7 +8,7 @@ use crate::chatter::{Component, slip_stiffness, stable_step};
 use crate::error::{BuildError, Failure};
 use crate::machine::{Machine, Work};
 use crate::slip::MIN_SLIP_SPEED_MPS;
-use crate::work::StiffnessDemand;
+use crate::work::{StepLimit, StiffnessDemand};
 
 impl Machine {
     /// Where the tires need the smallest step now, if a loaded tire needs any.
@@ -90,11 +90,16 @@ impl Machine {
                 "by, cy, dy",
             ),
         };
+        // The step's stability limit on the slip damper c = K/|vx| over the
+        // mass m (explicit: c h / m < 2, kept at STIFFNESS_STEP_SAFETY):
+        // the stiffness this step takes within the budget, and the step
+        // this stiffness needs (issue 23, item 3).
+        let limit = StepLimit::of(&d, c.dt_s, budget);
         Err(BuildError::Config {
             field,
             value: vehicle::fmt_exact(value),
             rule: format!(
-                "with the {w} tire's {} slip stiffness {} N (tires.{w}.{{{coefficients}}}) at {} m/s the slip mode needs steps of {} s, {} substeps of the {} s step, more than the {} a multibody step may take: needs {bound} at this speed and step, or a softer tire",
+                "with the {w} tire's {} slip stiffness {} N (tires.{w}.{{{coefficients}}}) at {} m/s the slip mode needs steps of {} s, {} substeps of the {} s step, more than the {} a multibody step may take: needs {bound} at this speed and step, or a softer tire: at dt_s = {} s the machine takes a slip stiffness of at most {} N here (the explicit step is stable on the slip damper K/|vx| over {} kg below 2 m |vx| / K = {} s), or this stiffness needs dt_s ≤ {} s",
                 if d.component == Component::Longitudinal {
                     "longitudinal"
                 } else {
@@ -106,6 +111,11 @@ impl Machine {
                 fmt(need.ceil()),
                 fmt(c.dt_s),
                 fmt(budget),
+                fmt(c.dt_s),
+                fmt(limit.max_stiffness),
+                fmt(d.mass),
+                fmt(limit.stability_step_s),
+                fmt(limit.max_dt_s),
             ),
         })
     }
