@@ -105,8 +105,12 @@ fn a_run_past_its_work_budget_ends_over_budget() {
     }
 }
 
+/// Largest stiffness factor B a file may give (`tires.*.bx`) [-].
+const MAX_B: f64 = vehicle::ranges::MF_STIFFNESS_FACTOR.max;
+
 /// The Whipple benchmark bicycle (`fixtures/vehicles/benchmark_bicycle.toml`)
-/// on moment-free tires of slip stiffness `k` = B C D [N].
+/// on moment-free tires of slip stiffness `k` = B C D [N], within the file's
+/// ranges: B at most [`MAX_B`], the peak D raised past that.
 fn benchmark(k: f64) -> vehicle::Vehicle {
     let mut v = vehicle::Vehicle::from_file(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -114,8 +118,10 @@ fn benchmark(k: f64) -> vehicle::Vehicle {
     ))
     .expect("benchmark vehicle");
     for t in [&mut v.tires.rear, &mut v.tires.front] {
-        t.bx = k / (t.cx * t.dx);
-        t.by = k / (t.cy * t.dy);
+        t.bx = (k / (t.cx * t.dx)).min(MAX_B);
+        t.dx = k / (t.bx * t.cx);
+        t.by = (k / (t.cy * t.dy)).min(MAX_B);
+        t.dy = k / (t.by * t.cy);
     }
     v
 }
@@ -162,10 +168,10 @@ fn a_stiffness_past_the_step_is_refused_with_the_stiffness_and_step_it_can_take(
         "{k_max} vs {hand_k} by hand"
     );
     // The machine's stiffness is the law's central difference over ±1e-6
-    // slip (`chatter::STIFFNESS_PROBE_SLIP`); at B = 2e5 that chord of
-    // D sin(C atan(B λ)) lies 1.3 % below B C D, the small-slip stiffness.
+    // slip (`chatter::STIFFNESS_PROBE_SLIP`); at B = 1e5 that chord of
+    // D sin(C atan(B λ)) lies 0.3 % below B C D, the small-slip stiffness.
     assert!(
-        (dt_max / hand_dt - 1.0).abs() < 2e-2,
+        (dt_max / hand_dt - 1.0).abs() < 1e-2,
         "{dt_max} vs {hand_dt} by hand"
     );
     // The limits separate: a stiffness below the printed one starts, above
