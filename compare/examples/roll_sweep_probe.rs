@@ -162,7 +162,7 @@ fn main() -> Result<()> {
     let model_name = arg("--model", "multibody");
     let r = if model_name == "multibody" {
         let mut plant = MultibodyPlant::new(&vehicle, &config, &m.initial)?;
-        run::run(&mut plant, &m, vehicle.drive.front_split)
+        run::run(&mut plant, &m)
     } else {
         let id = ModelId::from_name(&model_name)?;
         let o = id
@@ -171,7 +171,7 @@ fn main() -> Result<()> {
         let model = symbolic::Model::new(&vehicle, o);
         let mut plant =
             compare::symbolic_plant(&model, &m.initial, symbolic::sim::SimConfig::default());
-        run::run(&mut plant, &m, vehicle.drive.front_split)
+        run::run(&mut plant, &m)
     };
     println!(
         "# lean {lean} deg, yaw {yaw:.4} rad/s, ramp {ramp} s: {} {:?}",

@@ -49,7 +49,7 @@ fn above_25_degrees_the_closed_loop_not_grip_loses_the_turn() {
     let config = ModelId::Multibody.multibody_config().unwrap();
     let run_machine = |m: &Manoeuvre| {
         let mut plant = MultibodyPlant::new(&v, &config, &m.initial).unwrap();
-        run::run(&mut plant, m, v.drive.front_split)
+        run::run(&mut plant, m)
     };
     let (m25, _) = turn(&v, 25.0);
     assert_eq!(run_machine(&m25).status, run::STATUS_OK);
@@ -79,7 +79,7 @@ fn above_25_degrees_the_closed_loop_not_grip_loses_the_turn() {
     eprintln!("full machine, 30°: {}", d.sentence());
 
     let mut plant = symbolic_plant(&model, &m30.initial, SimConfig::default());
-    let s = run::run(&mut plant, &m30, v.drive.front_split);
+    let s = run::run(&mut plant, &m30);
     assert_ne!(s.status, run::STATUS_OK, "symbolic_toroidal holds 30°");
     let ds = diagnose(&s, Some(use30));
     eprintln!("symbolic_toroidal, 30°: {}", ds.sentence());
