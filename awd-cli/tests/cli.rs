@@ -456,6 +456,30 @@ fn reproduce_writes_the_suite_and_the_steady_turn_verification() {
         serde_json::from_str(&std::fs::read_to_string(ver.join("summary.json")).unwrap()).unwrap();
     assert_eq!(v["run"]["status"], "ok");
     assert_eq!(v["paper"]["traction_power_w"], 1446.0);
+    // The wall time of every stage is accounted for (issue 18: the family
+    // table, its modes and the verification were missing from the timings).
+    let read = |p: std::path::PathBuf| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let t = read(out.join("timings.json"));
+    for k in [
+        "runs_wall_s",
+        "root_locus_wall_s",
+        "family_wall_s",
+        "roll_sweep_wall_s",
+        "outputs_wall_s",
+    ] {
+        assert!(
+            t[k].as_f64().is_some_and(|x| x > 0.0),
+            "timings.json {k}: {}",
+            t[k]
+        );
+    }
+    let tv = read(ver.join("timings.json"));
+    assert!(
+        tv["verification_wall_s"].as_f64().is_some_and(|x| x > 0.0),
+        "{tv}"
+    );
     for k in ["force_n", "moment_nm"] {
         let mean = v["window"][k]["mean"].as_f64().unwrap();
         assert!(

@@ -168,7 +168,7 @@ def main():
     print()
     print("| | µs per RHS | ratio to ours | ms per 30 s run | ratio to ours |")
     print("|---|---:|---:|---:|---:|")
-    print(f"| ours (symbolic crate, AD) | {ref['rhs_us']:.2f} | 1.00 | {run['run_ms']:.1f} | 1.00 |")
+    print(f"| ours (generated evaluation, forces and solve in Rust; tires off) | {ref['rhs_us']:.2f} | 1.00 | {run['run_ms']:.1f} | 1.00 |")
     for name, us, key in rows:
         run_cell = ""
         if key == ("numba" if deriv_fast is not deriv_np else "numpy"):

@@ -156,7 +156,7 @@ fn a_stiffness_past_the_step_is_refused_with_the_stiffness_and_step_it_can_take(
         m.check_step_cost()
     };
     let v = benchmark(K);
-    let msg = start(&v, &config).err().expect("refused").to_string();
+    let msg = start(&v, &config).expect_err("refused").to_string();
     assert!(msg.contains("wheels.rear.spin_inertia"), "{msg}");
     let k_max = number_after(&msg, "slip stiffness of at most ");
     let dt_max = number_after(&msg, "needs dt_s ≤ ");

@@ -56,8 +56,10 @@ pub(crate) fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
     output::prepare_dir(&run_dir)?;
     let model = Model::new(&vehicle, Options::default());
     let bar = progress_bar(&manoeuvre, false);
+    let started = std::time::Instant::now();
     let v = steady_turn::verify(&model, &manoeuvre, SimConfig::default(), |_| bar.inc(1))
         .context("steady-turn verification")?;
+    let verification_wall_s = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     output::write_timeseries(&run_dir, &v.run.samples, Some(&v.balances))?;
     let summary = v.summary(
@@ -66,6 +68,11 @@ pub(crate) fn cmd_reproduce(a: &ReproduceArgs) -> Result<Outcome> {
         &manoeuvre,
     );
     output::write_json(&verification.join(SUMMARY_FILE), &summary)?;
+    // Wall-clock time, kept out of the deterministic summary as the suite's is.
+    output::write_json(
+        &verification.join(report::TIMINGS_FILE),
+        &serde_json::json!({ "verification_wall_s": verification_wall_s }),
+    )?;
     output::write_atomic(
         &verification.join(REPORT_FILE),
         steady_turn::report_markdown(&summary).as_bytes(),

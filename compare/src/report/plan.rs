@@ -49,6 +49,24 @@ fn runs_of<'a>(run: &'a SuiteRun, name: &str) -> Vec<&'a JobRun> {
         .collect()
 }
 
+/// The cases of `runs`, in first-seen order.
+fn cases_of(runs: &[&JobRun]) -> Vec<String> {
+    let mut c: Vec<String> = Vec::new();
+    for r in runs {
+        if !c.contains(&r.job.case) {
+            c.push(r.job.case.clone());
+        }
+    }
+    c
+}
+
+/// The path of each run in `runs`, coloured by case and model.
+fn paths_of(runs: &[&JobRun], cases: &[String], models: &[String]) -> Vec<Series> {
+    runs.iter()
+        .map(|r| figs::path_series(run_label(r), run_color(r, cases, models), &r.result.samples))
+        .collect()
+}
+
 /// Series of `f` against time for each run in `runs`.
 fn series_of(
     runs: &[&JobRun],
@@ -56,15 +74,7 @@ fn series_of(
     suffix: &str,
     f: impl Fn(&Sample) -> Option<f64> + Copy,
 ) -> Vec<Series> {
-    let cases: Vec<String> = {
-        let mut c: Vec<String> = Vec::new();
-        for r in runs {
-            if !c.contains(&r.job.case) {
-                c.push(r.job.case.clone());
-            }
-        }
-        c
-    };
+    let cases = cases_of(runs);
     runs.iter()
         .map(|r| {
             let label = if suffix.is_empty() {
@@ -153,16 +163,7 @@ fn has(run: &SuiteRun, name: &str) -> bool {
 /// Every signal of every run of a manoeuvre, against time, and the paths.
 fn overview_plan(m: &ManoeuvreSummary, rs: &[&JobRun], models: &[String]) -> Option<PlannedFigure> {
     let cases: Vec<String> = m.cases.iter().map(|c| c.case.clone()).collect();
-    let paths: Vec<Series> = rs
-        .iter()
-        .map(|r| {
-            figs::path_series(
-                run_label(r),
-                run_color(r, &cases, models),
-                &r.result.samples,
-            )
-        })
-        .collect();
+    let paths = paths_of(rs.as_ref(), &cases, models);
     let mut drive = series_of(rs, models, "rear", |s| Some(s.inputs.tau_rear));
     drive.extend(series_of(rs, models, "front", |s| Some(s.inputs.tau_front)));
     for (k, s) in drive.iter_mut().enumerate() {
@@ -388,29 +389,12 @@ fn fig10_awd_plan(run: &SuiteRun) -> Vec<PlannedFigure> {
     }
     let models = &run.summary.models;
     let rs = runs_of(run, AWD_VS_RWD);
-    let cases: Vec<String> = {
-        let mut c: Vec<String> = Vec::new();
-        for r in &rs {
-            if !c.contains(&r.job.case) {
-                c.push(r.job.case.clone());
-            }
-        }
-        c
-    };
+    let cases = cases_of(&rs);
     let steer = series_of(&rs, models, "τs", |s| Some(s.inputs.tau_steer));
     let drive = series_of(&rs, models, "τd", |s| {
         Some(s.inputs.tau_rear + s.inputs.tau_front)
     });
-    let paths: Vec<Series> = rs
-        .iter()
-        .map(|r| {
-            figs::path_series(
-                run_label(r),
-                run_color(r, &cases, models),
-                &r.result.samples,
-            )
-        })
-        .collect();
+    let paths = paths_of(rs.as_ref(), &cases, models);
     vec![planned(
         "fig10_awd_vs_rwd",
         figs::fig10_awd_figure(&steer, &drive, &paths),

@@ -212,11 +212,13 @@ impl Suite {
                 .collect()
         };
         let root_locus_wall_s = started.elapsed().as_secs_f64();
+        let started = Instant::now();
         // Asked for by the configuration, never by a manoeuvre's name alone.
         let steady_family = self.config.family.then(|| self.steady_family()).flatten();
         let family_modes = steady_family
             .as_ref()
             .map_or_else(Vec::new, |f| family_modes(&self.vehicle, thin, f.speed_mps));
+        let family_wall_s = started.elapsed().as_secs_f64();
         let started = Instant::now();
         let roll_sweep = if self.config.roll_sweep {
             self.roll_sweep().unwrap_or_default()
@@ -234,6 +236,7 @@ impl Suite {
         let timings = Timings {
             runs_wall_s,
             root_locus_wall_s,
+            family_wall_s,
             roll_sweep_wall_s,
             outputs_wall_s: 0.0,
             runs: runs

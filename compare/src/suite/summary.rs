@@ -239,6 +239,9 @@ pub struct Timings {
     pub runs_wall_s: f64,
     /// The root locus [s].
     pub root_locus_wall_s: f64,
+    /// The steady-turn family table and its modes, when asked for [s].
+    #[serde(default)]
+    pub family_wall_s: f64,
     /// The roll sweep of the width stand-in, in parallel [s].
     #[serde(default)]
     pub roll_sweep_wall_s: f64,
