@@ -3,7 +3,7 @@ energies: T = Tr + Tf + Tw (eqs. 32-43) and the potential V, tires and aero
 off. Derived independently of the Rust code: positions are differentiated in
 time (not the rigid-body rule), angular velocities come from R^T dR/dt.
 
-Frames (paper-notes): R1 = Rz(psi), R2 = R1 Rx(phi), R3 = R2 Ry(eps),
+Frames (docs/sources.md, paper notes): R1 = Rz(psi), R2 = R1 Rx(phi), R3 = R2 Ry(eps),
 R4 = R3 Rz(delta); x forward, y right, z down; A = (X, Y, 0) on the road.
 q = (X, Y, psi, phi, delta, theta_r, theta_f).
 """

@@ -41,7 +41,7 @@ const COUNT: usize = 240;
 /// Length of the runs [s].
 const RUN_S: f64 = 0.3;
 /// Road friction drawn from ice to dry asphalt [-]
-/// (shared/reference/slip-regime-notes.md: 0.05–0.15 ice, 0.9–1.2 dry).
+/// (docs/sources.md, slip-regime notes: 0.05–0.15 ice, 0.9–1.2 dry).
 const MU: Range = Range::new(0.05, 1.2, "-", "ice to dry asphalt");
 /// Wheel spin inertias drawn for the work budget, the range's bottom
 /// decade and a half [kg m²] (the budget's bound is ≈ 0.0029 here).

@@ -15,8 +15,9 @@
 //! giving X = ±μ_p F_z (μ_p = μ D_x / Z_o: the Magic Formula's peak over
 //! the load, both laws), a free wheel X = −(I_w + n² I_fly) a / R² (it is
 //! spun up or down by its tire). In closed form, with D = 0 and J = 0 these
-//! are the notes' a = μ g l_f / (w − μ h) (rear drive), a = μ g (both),
-//! d = μ g l_r / (w − μ h) (front brake, below the stoppie d = g l_f / h).
+//! are the slip-regime notes' (docs/sources.md) a = μ g l_f / (w − μ h) (rear
+//! drive), a = μ g (both), d = μ g l_r / (w − μ h) (front brake, below the
+//! stoppie d = g l_f / h).
 //! A tire law fed the static loads (the equivalence configuration) has
 //! F_z = F_z0 in its limit instead. Everything is linear in D, so the
 //! reference uses the window's mean of D = ½ ρ C_d A V².

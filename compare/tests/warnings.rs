@@ -32,7 +32,8 @@ fn numbers(s: &str) -> Vec<f64> {
 
 #[test]
 fn a_raised_remainder_inertia_is_reported_with_its_amounts() {
-    // vehicle-data.md's front frame, too small for its parts (see the fixture's note).
+    // The first front frame of docs/sources.md, vehicle data, too small for its
+    // parts (see the fixture's note).
     let text = std::fs::read_to_string(fixture("vehicles/paper_awd.toml"))
         .unwrap()
         .replace(

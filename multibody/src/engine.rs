@@ -1,6 +1,7 @@
 //! The rapier world the machine runs on: f64, single-threaded, no sleeping,
 //! no colliders, multibody joints with rapier's default joint damping
-//! removed (engine-notes: it drains wheel spin and spoils gyroscopics).
+//! removed (docs/sources.md, engine notes: it drains wheel spin and spoils
+//! gyroscopics).
 //!
 //! Public so that the physics checks can build small rigs (a gyroscope) on
 //! exactly the integration settings the machine uses.

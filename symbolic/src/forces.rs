@@ -24,7 +24,7 @@ impl<S: Scalar> Contact<S> {
 
 /// Slips from the contact kinematics: λ = −Vsx/|Vx|, tan α = −Vsy/|Vx|, with
 /// Vs the tread material's velocity at the contact and Vx the contact point's
-/// forward speed (our reading of the missing eq. 17; paper-notes). Below
+/// forward speed (our reading of the missing eq. 17; docs/sources.md, paper notes). Below
 /// [`vehicle::slip::MIN_SLIP_SPEED_MPS`] the denominator is held there, as
 /// in the multibody machine's steady slips (branch-free: it is recorded).
 pub fn slip<S: Scalar>(

@@ -1,6 +1,6 @@
 //! Exact kinematics in q: body poses, mass-centre and contact velocities.
 //!
-//! Frames (paper-notes): R1 = Rz(ψ), R2 = R1·Rx(φ), R3 = R2·Ry(ε),
+//! Frames (docs/sources.md, paper notes): R1 = Rz(ψ), R2 = R1·Rx(φ), R3 = R2·Ry(ε),
 //! R4 = R3·Rz(δ); x forward, y right, z down. Every vector here is given by
 //! its components in the yawing frame Σ1 (so ψ enters only through the
 //! velocity of A), points relative to A = (X, Y, 0). Velocities are inertial

@@ -2,9 +2,10 @@
 //!
 //! Generalized coordinates q = (X, Y, ψ, φ, δ, θr, θf): inertial position of
 //! A, yaw, roll, steer, rear and front wheel spin (paper Sec. III, with the
-//! inertial X, Y of paper-notes on eq. 1). Kinetic energy T (eqs. 32–43) and
-//! potential V are written once, generic over the scalar; the equations of
-//! motion M(q) q̈ = f(q, q̇, u) come from them by automatic differentiation.
+//! inertial X, Y on eq. 1 of docs/sources.md, paper notes). Kinetic energy T
+//! (eqs. 32–43) and potential V are written once, generic over the scalar;
+//! the equations of motion M(q) q̈ = f(q, q̇, u) come from them by automatic
+//! differentiation.
 //!
 //! [`Model`] is immutable (built from a [`vehicle::Vehicle`]); [`State`] and
 //! [`Inputs`] are plain data.

@@ -1,6 +1,6 @@
 //! T from the generic kinematics against the paper's printed energies
-//! (eqs. 37 and 41, the factor ½ on Irz restored per paper-notes) and the
-//! velocities against the derivatives of the positions.
+//! (eqs. 37 and 41, the factor ½ on Irz restored per docs/sources.md,
+//! paper notes) and the velocities against the derivatives of the positions.
 
 mod common;
 

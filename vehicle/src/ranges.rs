@@ -212,7 +212,7 @@ pub const CP_HEIGHT: Range = Range::new(0.0, 3.0, "m", "ground to above a standi
 pub const FRONT_SPLIT: Range = Range::new(0.0, 1.0, "-", "a share of the total torque");
 /// Road friction scale μ over the tire's own (dry) data, Pacejka's λμ
 /// (`friction::TireParams::on_friction`): peak road friction runs from
-/// ≈ 0.05–0.15 on ice to 0.9–1.2 on dry asphalt (slip-regime notes); the
+/// ≈ 0.05–0.15 on ice to 0.9–1.2 on dry asphalt (docs/sources.md, slip-regime notes); the
 /// bounds leave wet ice below and a race surface above the data's own road.
 pub const FRICTION_SCALE: Range = Range::new(
     0.02,

@@ -49,7 +49,7 @@ pub struct Vehicle {
     pub multibody: Option<crate::multibody_spec::MultibodySpec>,
 }
 
-/// Sharp-style geometry in the paper's notation (Fig. 1, paper-notes).
+/// Sharp-style geometry in the paper's notation (Fig. 1, docs/sources.md, paper notes).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Geometry {

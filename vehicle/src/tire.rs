@@ -2,8 +2,8 @@
 //!
 //! [`paper`] is the paper's semi-empirical law: Magic Formula curves driven by
 //! the brush model's theoretical slips (eqs. 18–25) and the residual aligning
-//! moment chosen in paper-notes. Where the printed formulas are ill-posed the
-//! decision taken is named in the doc comment of the function concerned.
+//! moment chosen in docs/sources.md, paper notes. Where the printed formulas are
+//! ill-posed the decision taken is named in the doc comment of the function concerned.
 //!
 //! Sign conventions (tire frame: x along the wheel's heading in the ground
 //! plane, y to its right, z down): `lambda > 0` drives (the tread moves
@@ -94,7 +94,7 @@ pub fn mf_angle<S: Scalar>(b: f64, cc: f64, e: f64, x: S) -> S {
 ///   part Yα = Y − Y(σy = 0) only (camber thrust acts at the contact centre),
 ///   and the printed factor σy/σ of (24), already inside Yα, is not applied
 ///   twice: applied to Y it would make Mz even in α.
-/// - Mres (paper-notes): Z R qdz8 φ* cos(atan(Bt σ*)), steering toward the lean.
+/// - Mres (docs/sources.md, paper notes): Z R qdz8 φ* cos(atan(Bt σ*)), steering toward the lean.
 pub fn paper<S: Scalar>(p: &TireParams, radius: f64, load: S, slip: &Slip<S>) -> TireForces<S> {
     paper_law(p, radius, load, slip, true)
 }
@@ -161,7 +161,8 @@ pub(crate) mod tests {
     use super::*;
     use num_dual::Dual64;
 
-    /// The representative 120/70 R17 set of vehicle-data.md, for unit tests.
+    /// The representative 120/70 R17 set (docs/sources.md, vehicle data), for
+    /// unit tests.
     pub(crate) fn params() -> TireParams {
         TireParams {
             nominal_load: 1200.0,

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 /// One tire property set in the paper's form (eqs. 18–25 and the residual
-/// aligning moment chosen in paper-notes).
+/// aligning moment chosen in docs/sources.md, paper notes).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TireParams {

@@ -299,9 +299,9 @@ mod tests {
         assert!((last - a).abs() <= a * left + 1e-9, "{last}");
     }
 
-    /// Reference: the notes' default machine (static loads 1434.9 / 999.0 N,
-    /// h ≈ 0.612 m, w = 1.414 m: ξ* ≈ (l_r − μ h) / w ≈ 0.28 on μ = 0.3 at
-    /// a = μ g). Bug caught: the rear share used for the front, h / w
+    /// Reference: the default machine of docs/sources.md, slip-regime notes
+    /// (static loads 1434.9 / 999.0 N, h ≈ 0.612 m, w = 1.414 m:
+    /// ξ* ≈ (l_r − μ h) / w ≈ 0.28 on μ = 0.3 at a = μ g). Bug caught: the rear share used for the front, h / w
     /// inverted, the transfer's sign wrong.
     #[test]
     fn calibration_of_the_default_machine() {

@@ -17,7 +17,7 @@ use crate::scenario::ranges;
 
 /// Default drive slip target λ* [-]: production traction controls aim a
 /// little below the tire's peak, λ* ≈ 0.05–0.15 in published work
-/// (shared/reference/slip-regime-notes.md; e.g. Tanelli, Vecchio, Corno,
+/// (docs/sources.md, slip-regime notes; e.g. Tanelli, Vecchio, Corno,
 /// Savaresi, *Traction control for ride-by-wire sport motorcycles*, 2009).
 pub const DEFAULT_DRIVE_SLIP_TARGET: f64 = 0.1;
 /// Default brake slip target λ*_brake: lock prevention keeps λ > −0.1
@@ -38,7 +38,7 @@ pub const DEFAULT_SLIP_KP: f64 = 200.0;
 pub const DEFAULT_SLIP_KI: f64 = 2000.0;
 /// Default smallest speed in the slip estimate's denominator, V_min [m/s]:
 /// the usual floor of a practical slip at walking pace (0.5–1 m/s in the
-/// slip-regime notes).
+/// docs/sources.md, slip-regime notes).
 pub const DEFAULT_MIN_SPEED_MPS: f64 = 1.0;
 
 /// Where the controller takes each wheel's slip from.

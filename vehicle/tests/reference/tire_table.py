@@ -10,7 +10,7 @@ Written from the printed formulas, not from `vehicle/src`:
       the slip's share of the angle, not the whole force);
   T2  the trail (24)-(25) acts on the slip part Y_alpha = Y - Y(sy = 0) only,
       without a second sy/s factor;
-  Mres = Z R qdz8 phi cos(atan(Bt s*))  (paper-notes, ours);
+  Mres = Z R qdz8 phi cos(atan(Bt s*))  (docs/sources.md, paper notes, ours);
   s = sqrt(sx^2 + sy^2 + eps^2) with the documented regularization eps = 1e-12;
   lock: the theoretical slips divide by the rolling share |1 + lambda| held at
       LOCK = 1e-3 (docs/slip-regime.md);
@@ -34,9 +34,9 @@ EPS_SLIP = 1e-12  # SLIP_REGULARIZATION, documented in docs/equations.md / tire.
 LOCK = 1e-3       # LOCK_ROLLING_SHARE, docs/slip-regime.md
 U_MIN = 1.0       # MIN_SLIP_SPEED_MPS, docs/slip-regime.md
 
-# Two parameter sets: the representative 120/70 R17 set of vehicle-data.md and a
-# "stress" set in which every coefficient is non-zero and distinct, so that no
-# term of (20)-(25) or of the weights hides behind a zero.
+# Two parameter sets: the representative 120/70 R17 set (docs/sources.md,
+# vehicle data) and a "stress" set in which every coefficient is non-zero and
+# distinct, so that no term of (20)-(25) or of the weights hides behind a zero.
 PARAMS = {
     "representative": dict(
         nominal_load=1200.0, bx=12.0, cx=1.6, dx=1560.0, ex=0.0,
@@ -98,7 +98,7 @@ def theta(b, c, e, x):
 
 
 def paper(p, r, z, lam, alpha, phi):
-    """Eqs. (18)-(25) with decisions T1, T2 and the Mres of paper-notes."""
+    """Eqs. (18)-(25) with decisions T1, T2 and the Mres of docs/sources.md, paper notes."""
     zo = p["nominal_load"]
     sx = lam / rolling(lam)                                  # (18), lock
     sy = math.tan(alpha) / rolling(lam)                      # (18), lock
