@@ -163,7 +163,7 @@ fn has(run: &SuiteRun, name: &str) -> bool {
 /// Every signal of every run of a manoeuvre, against time, and the paths.
 fn overview_plan(m: &ManoeuvreSummary, rs: &[&JobRun], models: &[String]) -> Option<PlannedFigure> {
     let cases: Vec<String> = m.cases.iter().map(|c| c.case.clone()).collect();
-    let paths = paths_of(rs.as_ref(), &cases, models);
+    let paths = paths_of(rs, &cases, models);
     let mut drive = series_of(rs, models, "rear", |s| Some(s.inputs.tau_rear));
     drive.extend(series_of(rs, models, "front", |s| Some(s.inputs.tau_front)));
     for (k, s) in drive.iter_mut().enumerate() {
@@ -394,7 +394,7 @@ fn fig10_awd_plan(run: &SuiteRun) -> Vec<PlannedFigure> {
     let drive = series_of(&rs, models, "τd", |s| {
         Some(s.inputs.tau_rear + s.inputs.tau_front)
     });
-    let paths = paths_of(rs.as_ref(), &cases, models);
+    let paths = paths_of(&rs, &cases, models);
     vec![planned(
         "fig10_awd_vs_rwd",
         figs::fig10_awd_figure(&steer, &drive, &paths),
