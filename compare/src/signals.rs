@@ -97,16 +97,10 @@ pub const fn s<T>(
     description: &'static str,
     get: fn(&T) -> f64,
 ) -> Signal<T> {
-    Signal {
-        name,
-        unit,
-        description,
-        part: Part::Machine,
-        get,
-    }
+    w(Part::Machine, name, unit, description, get)
 }
 
-/// A signal of one wheel (`part` [`Part::Rear`] or [`Part::Front`]).
+/// A signal of `part` (a wheel's: [`Part::Rear`] or [`Part::Front`]).
 pub const fn w<T>(
     part: Part,
     name: &'static str,

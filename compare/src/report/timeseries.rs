@@ -76,7 +76,7 @@ pub fn columns(
     extras: &[Vec<f64>],
 ) -> Vec<Column> {
     let (head, tail) = SIGNALS.split_at(signals::HEAD_LEN);
-    let mut cols = Vec::with_capacity(header(balances.is_some(), extra).len());
+    let mut cols = Vec::new();
     let mut push = |info: SignalInfo, cell: &dyn Fn(usize, &Sample) -> Option<f64>| {
         cols.push(Column {
             info,
