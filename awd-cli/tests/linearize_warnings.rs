@@ -89,3 +89,59 @@ fn linearize_reports_the_raised_inertia_on_stderr_and_in_its_json() {
     assert!(!stderr(&o).contains("steering head"), "{}", stderr(&o));
     assert!(!stdout(&o).contains("steering head"), "{}", stdout(&o));
 }
+
+/// Reference: the explicit step's stability limit on the slip damper
+/// (`multibody::work::StepLimit`) and Meijaard et al. (2007), Table 2
+/// (capsize −0.322866 at 5 m/s). Bug caught (issue 23, item 3): the
+/// benchmark bicycle's own file (K = 1e7) refused with no way through, or
+/// `--implicit-slip` not reaching the machine (refused as before), or
+/// reaching it with a wrong step (a capsize eigenvalue off the benchmark's
+/// by more than the 1 ms step's 0.2 %).
+#[test]
+fn linearize_takes_the_benchmark_bicycle_with_the_implicit_slip_damper() {
+    let v = fixture("vehicles/benchmark_bicycle.toml");
+    let base = [
+        "linearize",
+        "--model",
+        "multibody",
+        "--equivalent",
+        "--vehicle",
+        path_str(&v),
+        "--speeds",
+        "5",
+        "--json",
+    ];
+    let refused = awd(&base);
+    assert_eq!(refused.status.code(), Some(1), "{}", stderr(&refused));
+    assert!(
+        stderr(&refused).contains("--implicit-slip"),
+        "{}",
+        stderr(&refused)
+    );
+    let mut args = base.to_vec();
+    args.push("--implicit-slip");
+    let o = awd(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let capsize = json["speeds"][0]["eigenvalues"]
+        .as_array()
+        .expect("eigenvalues")
+        .iter()
+        .find(|e| e["mode"] == "capsize")
+        .and_then(|e| e["re"].as_f64())
+        .expect("a capsize mode");
+    let reference = -0.322_866_429_004_087;
+    assert!(
+        ((capsize - reference) / reference).abs() < 3e-3,
+        "capsize {capsize} against Meijaard's {reference}"
+    );
+    let mut bad = args.clone();
+    bad[2] = "symbolic";
+    bad.retain(|a| *a != "--equivalent");
+    let o = awd(&bad);
+    assert_ne!(
+        o.status.code(),
+        Some(0),
+        "symbolic with --implicit-slip accepted"
+    );
+}

@@ -136,6 +136,13 @@ pub struct Config {
     /// past it) [-] (`multibody::work`).
     #[serde(default = "max_substeps_per_step_default")]
     pub max_substeps_per_step: f64,
+    /// Step the tires' slip damper implicitly (steady slips only, so
+    /// relaxation off): each step's Fx, Fy are the law's at the step's end
+    /// slip velocities to first order (`machine/implicit.rs`), stable at any
+    /// slip stiffness, so no stiffness substeps are taken. It costs a trial
+    /// step per step; off, the explicit step is sub-stepped to stability.
+    #[serde(default)]
+    pub implicit_slip: bool,
 }
 
 /// Default work budget: most engine steps per `dt_s` step [-] (a run
@@ -181,6 +188,7 @@ impl Default for Config {
             stiffness_substeps: true,
             overturning_moment: true,
             max_substeps_per_step: DEFAULT_MAX_SUBSTEPS_PER_STEP,
+            implicit_slip: false,
         }
     }
 }

@@ -46,6 +46,16 @@ pub(crate) struct LinearizeArgs {
     /// With `--model multibody`: `--model multibody_torus_equivalent`.
     #[arg(long)]
     pub(crate) torus_equivalent: bool,
+    /// With a multibody model whose slips are steady (the equivalent
+    /// ones): step the tires' slip damper implicitly, so that stiff tires
+    /// (the Whipple limit, K = 1e7 and up) need no substeps
+    /// (`multibody::Config::implicit_slip`).
+    #[arg(long)]
+    pub(crate) implicit_slip: bool,
+    /// With a multibody model: its integration step instead of the model's
+    /// own [s] (the step map's error is first order in it).
+    #[arg(long)]
+    pub(crate) dt_s: Option<f64>,
 }
 
 pub(crate) fn cmd_linearize(a: &LinearizeArgs) -> Result<Outcome> {
@@ -63,6 +73,12 @@ pub(crate) fn cmd_linearize(a: &LinearizeArgs) -> Result<Outcome> {
     let Some(options) = id.symbolic_options(Options::default()) else {
         return linearize_multibody(a, id, &vehicle);
     };
+    if a.implicit_slip || a.dt_s.is_some() {
+        anyhow::bail!(
+            "--implicit-slip and --dt-s apply to a multibody model; {} is linearized exactly",
+            id.name()
+        );
+    }
     let model = Model::new(&vehicle, options);
     report_speeds(a, id, Vec::new(), |v| {
         // The requested speed, exactly (the trim reproduces it to round-off).
@@ -81,7 +97,17 @@ pub(crate) fn linearize_multibody(
     id: ModelId,
     vehicle: &Vehicle,
 ) -> Result<Outcome> {
-    let config = id.multibody_config().unwrap_or_default();
+    let mut config = id.multibody_config().unwrap_or_default();
+    config.implicit_slip = a.implicit_slip;
+    if let Some(dt) = a.dt_s {
+        check_arg(
+            "--dt-s",
+            dt,
+            dt.is_finite() && dt > 0.0,
+            "the step must be a positive number of seconds",
+        )?;
+        config.dt_s = dt;
+    }
     // The split's adjustments, once: every speed's machine has the same.
     let warnings = multibody::Machine::new(vehicle, &config)
         .map(|m| m.split().warnings())

@@ -54,7 +54,7 @@ impl Machine {
     /// configuration); relaxed slips are integrated exactly.
     pub fn check_step_cost(&self) -> Result<(), BuildError> {
         let c = &self.desc.config;
-        if !c.stiffness_substeps || !c.tires_enabled || c.relaxation {
+        if !c.stiffness_substeps || !c.tires_enabled || c.relaxation || c.implicit_slip {
             return Ok(());
         }
         let Some(d) = self.stiffness_demand() else {
@@ -99,7 +99,7 @@ impl Machine {
             field,
             value: vehicle::fmt_exact(value),
             rule: format!(
-                "with the {w} tire's {} slip stiffness {} N (tires.{w}.{{{coefficients}}}) at {} m/s the slip mode needs steps of {} s, {} substeps of the {} s step, more than the {} a multibody step may take: needs {bound} at this speed and step, or a softer tire: at dt_s = {} s the machine takes a slip stiffness of at most {} N here (the explicit step is stable on the slip damper K/|vx| over {} kg below 2 m |vx| / K = {} s), or this stiffness needs dt_s ≤ {} s",
+                "with the {w} tire's {} slip stiffness {} N (tires.{w}.{{{coefficients}}}) at {} m/s the slip mode needs steps of {} s, {} substeps of the {} s step, more than the {} a multibody step may take: needs {bound} at this speed and step, or a softer tire: at dt_s = {} s the machine takes a slip stiffness of at most {} N here (the explicit step is stable on the slip damper K/|vx| over {} kg below 2 m |vx| / K = {} s), or this stiffness needs dt_s ≤ {} s, or step the slip damper implicitly (implicit_slip, `awd linearize --implicit-slip`), which takes any stiffness",
                 if d.component == Component::Longitudinal {
                     "longitudinal"
                 } else {

@@ -88,6 +88,13 @@ impl Description {
             config.relaxation = false;
             config.tire_law = TireLaw::Paper;
         }
+        if config.implicit_slip && config.relaxation {
+            return Err(config_error(
+                "implicit_slip",
+                1.0,
+                "needs relaxation off: it steps the steady slips' damper, and relaxed slips are already integrated exactly",
+            ));
+        }
         let loads = vehicle.static_loads();
         let g = &vehicle.geometry;
         let tires = WheelId::BOTH.map(|w| {

@@ -3,7 +3,8 @@
 //!
 //! Files by topic: `description` and `state` the two halves, `coords` the
 //! joint-space reads and writes, `tires` one tire's contact and law,
-//! `forces` the applied wrench, `step` the interval and its checks,
+//! `forces` the applied wrench, `implicit` the slip damper stepped
+//! implicitly, `step` the interval and its checks,
 //! `budget` the work budget, `probe` the test probes and kicks, `view` the
 //! observation and energies, `scene` the parts for a 3D view.
 
@@ -11,6 +12,7 @@ mod budget;
 mod coords;
 mod description;
 mod forces;
+mod implicit;
 mod probe;
 mod scene;
 mod state;

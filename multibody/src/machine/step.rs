@@ -57,7 +57,22 @@ impl Machine {
                 evaluate(&self.desc.config, &self.desc.tires[i], &now, next)
             })
         } else {
-            WheelId::BOTH.map(|w| self.wheel(w))
+            let mut wheels = WheelId::BOTH.map(|w| self.wheel(w));
+            if self.desc.config.implicit_slip
+                && self.desc.config.tires_enabled
+                && let Err(e) = self.implicit_slip_forces(inputs, &mut wheels, h)
+            {
+                return Err(Failure::Diverged {
+                    t_s: self.state.t + h,
+                    what: format!(
+                        "the implicit tire step's end slips did not converge (residual {} m/s after {} Newton iterations, budget {})",
+                        vehicle::fmt_value(e.residual),
+                        e.iterations,
+                        crate::machine::implicit::IMPLICIT_BUDGET
+                    ),
+                });
+            }
+            wheels
         };
         let t_end = self.state.t + h;
         if self.desc.config.tires_enabled {
@@ -158,7 +173,7 @@ impl Machine {
     /// slip states are integrated exactly.
     pub(crate) fn stiffness_substeps(&self, dt: f64, n: usize) -> usize {
         let c = &self.desc.config;
-        if !c.stiffness_substeps || !c.tires_enabled || c.relaxation {
+        if !c.stiffness_substeps || !c.tires_enabled || c.relaxation || c.implicit_slip {
             return n;
         }
         let Some(demand) = self.stiffness_demand() else {

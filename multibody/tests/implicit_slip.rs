@@ -1,0 +1,171 @@
+//! The slip damper stepped implicitly (`Config::implicit_slip`, issue 23,
+//! item 3): the Whipple benchmark bicycle (Meijaard et al. 2007, Table 2) on
+//! tires far stiffer than the explicit step takes at 1 ms, linearized in
+//! about a second; the same eigenvalues as the sub-stepped explicit step
+//! where that one is affordable.
+
+use multibody::modes::{self, Mode};
+use multibody::{BuildError, Config, Machine};
+
+/// Largest stiffness factor B a file may give (`tires.*.bx`) [-].
+const MAX_B: f64 = vehicle::ranges::MF_STIFFNESS_FACTOR.max;
+/// Speed of the eigenvalue checks [m/s].
+const AT: f64 = 5.0;
+/// Meijaard 2007, Table 2, at 5 m/s: castor, weave (re, im), capsize [1/s].
+const CASTOR_AT_5: f64 = -14.078_389_692_798_2;
+const WEAVE_AT_5: (f64, f64) = (-0.775_341_882_195_845, 4.464_867_713_788_23);
+const CAPSIZE_AT_5: f64 = -0.322_866_429_004_087;
+
+/// The benchmark bicycle on moment-free tires of slip stiffness `k` = B C D
+/// [N], within the file's ranges (B at most [`MAX_B`], the peak D raised).
+fn benchmark(k: f64) -> vehicle::Vehicle {
+    let mut v = vehicle::Vehicle::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../fixtures/vehicles/benchmark_bicycle.toml"
+    ))
+    .expect("benchmark vehicle");
+    for t in [&mut v.tires.rear, &mut v.tires.front] {
+        t.bx = (k / (t.cx * t.dx)).min(MAX_B);
+        t.dx = k / (t.bx * t.cx);
+        t.by = (k / (t.cy * t.dy)).min(MAX_B);
+        t.dy = k / (t.by * t.cy);
+    }
+    v
+}
+
+/// The stiffest tire of the checks [N]: a hundred times the 1e6 the file's
+/// B range reaches, 230 times the most the explicit 1 ms step takes here.
+const K: f64 = 1e8;
+/// The steps of the checks [s]: the model's 1 ms and a quarter of it.
+const STEPS_S: [f64; 2] = [1e-3, 2.5e-4];
+/// Step-map perturbation [-]: at K = 1e8 the law is linear only below a
+/// slip of about 1/B = 1e-5 (B at its range's top, 1e5), so the default
+/// 1e-4 of each component's size would leave the linear range.
+const PERTURBATION: f64 = 1e-6;
+/// Meijaard's figures the checks hold [-]: each within this of Table 2
+/// after removing the first-order step error (Richardson in dt, ratio 4).
+const EXTRAPOLATED_TOL: f64 = 1e-3;
+/// The same at the quarter step alone, the issue's 0.5 % [-].
+const QUARTER_STEP_TOL: f64 = 5e-3;
+
+fn implicit(dt_s: f64) -> Config {
+    Config {
+        implicit_slip: true,
+        dt_s,
+        ..Config::equivalent()
+    }
+}
+
+/// Castor, weave re, weave im, capsize at [`AT`] [1/s].
+fn figures(v: &vehicle::Vehicle, config: &Config) -> [f64; 4] {
+    let settings = modes::Settings {
+        perturbation: PERTURBATION,
+        ..modes::Settings::default()
+    };
+    let l = modes::analyse(v, config, AT, &settings)
+        .expect("straight running")
+        .linearization;
+    let find = |m: Mode| l.eigen.iter().find(|e| e.mode == m).copied();
+    let castor = l
+        .eigen
+        .iter()
+        .filter(|e| e.im == 0.0)
+        .min_by(|x, y| {
+            (x.re - CASTOR_AT_5)
+                .abs()
+                .total_cmp(&(y.re - CASTOR_AT_5).abs())
+        })
+        .expect("a real eigenvalue")
+        .re;
+    let weave = find(Mode::Weave).unwrap_or_else(|| panic!("no weave in {:?}", l.eigen));
+    let capsize = find(Mode::Capsize).unwrap_or_else(|| panic!("no capsize in {:?}", l.eigen));
+    [castor, weave.re, weave.im, capsize.re]
+}
+
+/// Reference: Meijaard et al. (2007), Table 2, at 5 m/s (module doc), and
+/// the order of the step: rapier's step is first order, so the error at
+/// dt/4 is a quarter of that at dt, and Richardson's rule (4 f(dt/4) −
+/// f(dt)) / 3 removes it. Bug caught (issue 23, item 3): the benchmark at
+/// K = 1e8 refused or chattering at 1 ms (the explicit step takes 4.3e5 N
+/// there), an implicit step that drifts (a lagging force, a wrong mobility:
+/// unstable at this K), or a residual that is not the step's.
+#[test]
+fn the_benchmark_bicycle_at_k_1e8_converges_to_meijaard_as_the_step() {
+    let v = benchmark(K);
+    let [coarse, fine] = STEPS_S.map(|dt| figures(&v, &implicit(dt)));
+    let reference = [CASTOR_AT_5, WEAVE_AT_5.0, WEAVE_AT_5.1, CAPSIZE_AT_5];
+    let names = ["castor", "weave re", "weave im", "capsize"];
+    let ratio = STEPS_S[0] / STEPS_S[1];
+    for i in 0..4 {
+        let rel = |x: f64| (x - reference[i]).abs() / reference[i].abs();
+        let extrapolated = (ratio * fine[i] - coarse[i]) / (ratio - 1.0);
+        eprintln!(
+            "{}: dt {} s {:.6} ({:.2e}), dt {} s {:.6} ({:.2e}), extrapolated {:.6} ({:.2e}), Meijaard {:.6}",
+            names[i],
+            STEPS_S[0],
+            coarse[i],
+            rel(coarse[i]),
+            STEPS_S[1],
+            fine[i],
+            rel(fine[i]),
+            extrapolated,
+            rel(extrapolated),
+            reference[i]
+        );
+        assert!(rel(fine[i]) < QUARTER_STEP_TOL, "{}: {}", names[i], fine[i]);
+        assert!(
+            rel(extrapolated) < EXTRAPOLATED_TOL,
+            "{}: extrapolated {extrapolated}",
+            names[i]
+        );
+    }
+    // The weave's real part, the figure the step moves most, moves by the
+    // order: the error at dt/4 is a quarter of that at dt, within 25 %.
+    let shrink = (coarse[1] - WEAVE_AT_5.0) / (fine[1] - WEAVE_AT_5.0);
+    assert!(
+        (shrink / ratio - 1.0).abs() < 0.25,
+        "weave re error shrank {shrink}x for a {ratio}x smaller step"
+    );
+}
+
+/// Reference: the same machine stepped explicitly, sub-stepped to
+/// stability (`Config::equivalent`), where that is affordable (K = 4e4,
+/// 6 substeps of the 1 ms step), at one step length (dt/8 for the explicit
+/// one's 1 ms / 6, both near 0.15 ms). Bug caught: the implicit step
+/// solving another model (a wrong sign of the law's slope, forces of the
+/// start instead of the end), which the benchmark alone could hide at one K.
+#[test]
+fn the_implicit_step_agrees_with_the_substepped_explicit_one() {
+    let v = benchmark(4e4);
+    let explicit = figures(
+        &v,
+        &Config {
+            dt_s: 1.25e-4,
+            ..Config::equivalent()
+        },
+    );
+    let implicit = figures(&v, &implicit(1.25e-4));
+    for (e, i) in explicit.iter().zip(&implicit) {
+        assert!(
+            (e - i).abs() < 2e-3 * e.abs(),
+            "explicit {explicit:?} implicit {implicit:?}"
+        );
+    }
+}
+
+/// Reference: the configuration's own rule. Bug caught: relaxed slips
+/// (already integrated exactly) silently stepped as steady ones.
+#[test]
+fn implicit_slip_with_relaxation_is_refused_by_name() {
+    let config = Config {
+        implicit_slip: true,
+        relaxation: true,
+        ..Config::default()
+    };
+    let v = benchmark(1e4);
+    match Machine::new(&v, &config) {
+        Err(BuildError::Config { field, .. }) => assert_eq!(field, "implicit_slip"),
+        Err(e) => panic!("another error: {e}"),
+        Ok(_) => panic!("accepted"),
+    }
+}
