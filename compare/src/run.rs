@@ -22,20 +22,23 @@ pub const STATUS_OK: &str = Status::Ok.word();
 /// Most samples reserved up front [-]; longer runs grow the buffer as they go.
 const MAX_PREALLOCATED_SAMPLES: u64 = 1 << 20;
 
-/// What a run tells as it goes: the plant's shapes at the start, then each
-/// recorded sample with the plant's scene if it has one (a progress bar, a
-/// live view). Any closure of the simulated time [s] is one.
+/// What a run tells as it goes: the plant's shapes and own signals at the
+/// start, then each recorded sample with the plant's scene if it has one
+/// and its own signals' values (a progress bar, a live view). Any closure
+/// of the simulated time [s] is one.
 pub trait Observer {
-    /// The run starts; the plant's parts look like `shapes`.
-    fn start(&mut self, shapes: &[BodyShape]) {
-        let _ = shapes;
+    /// The run starts; the plant's parts look like `shapes`, and each
+    /// sample carries the values of `extra_columns` (the plant's own signals).
+    fn start(&mut self, shapes: &[BodyShape], extra_columns: &[SignalInfo]) {
+        let _ = (shapes, extra_columns);
     }
-    /// A sample was recorded, with the plant's scene there.
-    fn sample(&mut self, sample: &Sample, scene: Option<&Scene>);
+    /// A sample was recorded, with the plant's scene there and the values
+    /// of its own signals (in the order of `start`'s `extra_columns`).
+    fn sample(&mut self, sample: &Sample, scene: Option<&Scene>, extras: &[f64]);
 }
 
 impl<F: FnMut(f64)> Observer for F {
-    fn sample(&mut self, sample: &Sample, _: Option<&Scene>) {
+    fn sample(&mut self, sample: &Sample, _: Option<&Scene>, _: &[f64]) {
         self(sample.t_s)
     }
 }
@@ -204,7 +207,8 @@ where
     C: Controller + ?Sized,
 {
     let shapes = plant.shapes();
-    observer.start(&shapes);
+    let extra_columns = plant.extra_columns();
+    observer.start(&shapes, &extra_columns);
     let steps = manoeuvre.control_steps();
     let every = manoeuvre.output_every();
     let dt = manoeuvre.control_period_s();
@@ -245,7 +249,7 @@ where
                 inputs: held,
                 state: plant.symbolic_state(),
             };
-            observer.sample(&sample, scene.as_ref());
+            observer.sample(&sample, scene.as_ref(), &extra);
             samples.push(sample);
             extras.push(extra);
             scenes.extend(scene);
@@ -268,7 +272,7 @@ where
     }
     let wall_time_s = started.elapsed().as_secs_f64();
     RunResult {
-        extra_columns: plant.extra_columns(),
+        extra_columns,
         extras,
         samples,
         scenes,

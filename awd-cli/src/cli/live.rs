@@ -1,6 +1,6 @@
 //! `awd simulate --live [PORT]`: the run served while it goes over the
 //! Foxglove WebSocket protocol on 127.0.0.1, on the channels of `run.mcap`
-//! (the 3D scene and the plots), paced at real time or as fast as it goes.
+//! (the 3D scene, the plots and the plant's own signals), paced at real time or as fast as it goes.
 
 use std::sync::Arc;
 use std::thread;
@@ -15,6 +15,7 @@ use compare::Sample;
 use compare::report::mcap_log::{self, log_time};
 use compare::report::mcap_scene::{self, PathPieces, SCENE_SUFFIX, TF_SUFFIX};
 use compare::run::Observer;
+use compare::signals::SignalInfo;
 use interface::{BodyShape, Scene};
 
 /// The host the live view binds to: this machine only.
@@ -72,13 +73,17 @@ pub(crate) struct LiveView {
     server: Option<WebSocketServerHandle>,
     /// The channels' context: dropping it would withdraw them from the
     /// server (viewers see them unadvertised).
-    _context: Arc<Context>,
+    context: Arc<Context>,
     model: &'static str,
     pace: Pace,
     started: Instant,
     tf: Live,
     scene: Live,
     plots: Vec<Live>,
+    /// `/<model>/extras`, opened when the run names the plant's own
+    /// signals (they are known only once the plant is built).
+    extras: Option<Live>,
+    extra_columns: Vec<SignalInfo>,
     shapes: Vec<BodyShape>,
     shapes_sent_s: Option<f64>,
     path: PathPieces,
@@ -117,13 +122,15 @@ impl LiveView {
         );
         Ok(Self {
             server: Some(server),
-            _context: ctx,
+            context: ctx,
             model,
             pace,
             started: Instant::now(),
             tf,
             scene,
             plots,
+            extras: None,
+            extra_columns: Vec::new(),
             shapes: Vec::new(),
             shapes_sent_s: None,
             path: PathPieces::default(),
@@ -135,6 +142,7 @@ impl LiveView {
         [&self.tf, &self.scene]
             .into_iter()
             .chain(&self.plots)
+            .chain(&self.extras)
             .any(|l| l.channel.has_sinks())
     }
 
@@ -162,12 +170,29 @@ impl Drop for LiveView {
 }
 
 impl Observer for LiveView {
-    fn start(&mut self, shapes: &[BodyShape]) {
+    fn start(&mut self, shapes: &[BodyShape], extra_columns: &[SignalInfo]) {
         self.shapes = shapes.to_vec();
+        self.extra_columns = extra_columns.to_vec();
+        if !extra_columns.is_empty() {
+            let (suffix, name, schema) = mcap_log::extras_channel(extra_columns);
+            let data = serde_json::to_vec(&schema).unwrap_or_default();
+            let topic = format!("/{}/{suffix}", self.model);
+            // A channel the server cannot open is a view the less, not a
+            // failed run: said once, on stderr.
+            match Live::new(
+                &self.context,
+                &topic,
+                mcap_log::MESSAGE_ENCODING,
+                Schema::new(name, mcap_log::SCHEMA_ENCODING, data),
+            ) {
+                Ok(l) => self.extras = Some(l),
+                Err(e) => eprintln!("warning: {e:#}"),
+            }
+        }
         self.started = Instant::now();
     }
 
-    fn sample(&mut self, s: &Sample, scene: Option<&Scene>) {
+    fn sample(&mut self, s: &Sample, scene: Option<&Scene>, extras: &[f64]) {
         if self.pace == Pace::Realtime {
             let ahead = s.t_s - self.started.elapsed().as_secs_f64();
             if ahead > 0.0 {
@@ -178,6 +203,10 @@ impl Observer for LiveView {
             return;
         };
         for (live, body) in self.plots.iter().zip(mcap_log::plot_messages(s)) {
+            live.send(ns, &serde_json::to_vec(&body).unwrap_or_default());
+        }
+        if let Some(live) = &self.extras {
+            let body = mcap_log::extras_message(s.t_s, &self.extra_columns, extras);
             live.send(ns, &serde_json::to_vec(&body).unwrap_or_default());
         }
         let Some(scene) = scene else { return };

@@ -14,6 +14,7 @@ use compare::report::output::{self, SUMMARY_FILE};
 use compare::report::staging::Staging;
 use compare::run::{Observer, RunSummary};
 use compare::scenario::{budget, manoeuvre};
+use compare::signals::SignalInfo;
 use compare::{Manoeuvre, RunResult};
 use indicatif::ProgressBar;
 use interface::{BodyShape, Scene};
@@ -71,16 +72,16 @@ struct Watch<'a> {
 }
 
 impl Observer for Watch<'_> {
-    fn start(&mut self, shapes: &[BodyShape]) {
+    fn start(&mut self, shapes: &[BodyShape], extra_columns: &[SignalInfo]) {
         if let Some(l) = self.live.as_deref_mut() {
-            l.start(shapes);
+            l.start(shapes, extra_columns);
         }
     }
 
-    fn sample(&mut self, sample: &Sample, scene: Option<&Scene>) {
+    fn sample(&mut self, sample: &Sample, scene: Option<&Scene>, extras: &[f64]) {
         self.bar.inc(1);
         if let Some(l) = self.live.as_deref_mut() {
-            l.sample(sample, scene);
+            l.sample(sample, scene, extras);
         }
     }
 }

@@ -318,6 +318,15 @@ pub fn plot_messages(s: &Sample) -> [Map<String, Value>; 3] {
     [states, inputs, tires]
 }
 
+/// The channel of the plant's own signals `extra`: topic suffix, schema
+/// name and schema, as [`plot_channels`] gives the others.
+pub fn extras_channel(extra: &[SignalInfo]) -> (&'static str, &'static str, Value) {
+    (EXTRAS_SUFFIX, EXTRAS_SCHEMA, extras_schema(extra))
+}
+
+/// The schema name of `/<model>/extras`.
+const EXTRAS_SCHEMA: &str = "awd.Extras";
+
 /// The schema of `/<model>/extras`: the time and the plant's own signals.
 fn extras_schema(extra: &[SignalInfo]) -> Value {
     let mut p = number_properties(&STATE_EDGE_FIELDS[..1]);
@@ -327,11 +336,11 @@ fn extras_schema(extra: &[SignalInfo]) -> Value {
             number_property(&described(c.description, c.unit)),
         );
     }
-    object_schema("awd.Extras", p)
+    object_schema(EXTRAS_SCHEMA, p)
 }
 
 /// The message of `/<model>/extras` at time `t_s` [s] with `row`'s values.
-fn extras_message(t_s: f64, extra: &[SignalInfo], row: &[f64]) -> Map<String, Value> {
+pub fn extras_message(t_s: f64, extra: &[SignalInfo], row: &[f64]) -> Map<String, Value> {
     let mut m = Map::new();
     m.insert("t_s".to_string(), Value::from(t_s));
     for (c, x) in extra.iter().zip(row) {
@@ -512,8 +521,9 @@ pub fn mcap_bytes(
             }
         }
         if !m.extra_columns.is_empty() {
-            let topic = format!("/{}/{EXTRAS_SUFFIX}", m.model);
-            let mut ch = log.channel(&topic, "awd.Extras", &extras_schema(m.extra_columns))?;
+            let (suffix, name, schema) = extras_channel(m.extra_columns);
+            let topic = format!("/{}/{suffix}", m.model);
+            let mut ch = log.channel(&topic, name, &schema)?;
             for (s, row) in m.samples.iter().zip(m.extras) {
                 let body = extras_message(s.t_s, m.extra_columns, row);
                 log.message(&mut ch, &topic, s.t_s, &body)?;
