@@ -56,18 +56,23 @@ fn implicit(dt_s: f64) -> Config {
     }
 }
 
-/// Castor, weave re, weave im, capsize at [`AT`] [1/s].
-fn figures(v: &vehicle::Vehicle, config: &Config) -> [f64; 4] {
+/// The eigenvalues about straight running at `speed` [m/s].
+fn eigen(v: &vehicle::Vehicle, config: &Config, speed: f64) -> Vec<modes::Eigen> {
     let settings = modes::Settings {
         perturbation: PERTURBATION,
         ..modes::Settings::default()
     };
-    let l = modes::analyse(v, config, AT, &settings)
+    modes::analyse(v, config, speed, &settings)
         .expect("straight running")
-        .linearization;
-    let find = |m: Mode| l.eigen.iter().find(|e| e.mode == m).copied();
-    let castor = l
+        .linearization
         .eigen
+}
+
+/// Castor, weave re, weave im, capsize at [`AT`] [1/s].
+fn figures(v: &vehicle::Vehicle, config: &Config) -> [f64; 4] {
+    let l = eigen(v, config, AT);
+    let find = |m: Mode| l.iter().find(|e| e.mode == m).copied();
+    let castor = l
         .iter()
         .filter(|e| e.im == 0.0)
         .min_by(|x, y| {
@@ -77,8 +82,8 @@ fn figures(v: &vehicle::Vehicle, config: &Config) -> [f64; 4] {
         })
         .expect("a real eigenvalue")
         .re;
-    let weave = find(Mode::Weave).unwrap_or_else(|| panic!("no weave in {:?}", l.eigen));
-    let capsize = find(Mode::Capsize).unwrap_or_else(|| panic!("no capsize in {:?}", l.eigen));
+    let weave = find(Mode::Weave).unwrap_or_else(|| panic!("no weave in {l:?}"));
+    let capsize = find(Mode::Capsize).unwrap_or_else(|| panic!("no capsize in {l:?}"));
     [castor, weave.re, weave.im, capsize.re]
 }
 
@@ -126,6 +131,89 @@ fn the_benchmark_bicycle_at_k_1e8_converges_to_meijaard_as_the_step() {
         (shrink / ratio - 1.0).abs() < 0.25,
         "weave re error shrank {shrink}x for a {ratio}x smaller step"
     );
+}
+
+/// Weave speed and capsize speed (Meijaard 2007, Table 2) [m/s].
+const WEAVE_SPEED: f64 = 4.292382;
+const CAPSIZE_SPEED: f64 = 6.024262;
+/// Brackets of the critical-speed searches [m/s].
+const WEAVE_BRACKET: (f64, f64) = (4.25, 4.33);
+const CAPSIZE_BRACKET: (f64, f64) = (6.0, 6.05);
+/// A search ends when its bracket is this narrow [m/s]: far below the
+/// tolerance, so the search adds nothing to the figure's error.
+const SPEED_TOL_MPS: f64 = 1e-5;
+/// Budget of a search (regula falsi, Illinois) [-].
+const SEARCH_BUDGET: usize = 30;
+
+/// The speed in `bracket` where `mode`'s real part crosses zero, by regula
+/// falsi (Illinois) on the budget [m/s].
+fn critical_speed(v: &vehicle::Vehicle, config: &Config, mode: Mode, bracket: (f64, f64)) -> f64 {
+    let re = |s: f64| {
+        eigen(v, config, s)
+            .iter()
+            .find(|e| e.mode == mode)
+            .unwrap_or_else(|| panic!("no {mode:?} at {s} m/s"))
+            .re
+    };
+    let ((mut a, mut fa), (mut b, mut fb)) =
+        ((bracket.0, re(bracket.0)), (bracket.1, re(bracket.1)));
+    assert!(
+        fa * fb < 0.0,
+        "{mode:?}: no crossing in {bracket:?} ({fa}, {fb})"
+    );
+    let mut side = 0;
+    for _ in 0..SEARCH_BUDGET {
+        let c = (a * fb - b * fa) / (fb - fa);
+        let fc = re(c);
+        if fc * fb < 0.0 {
+            (a, fa) = (b, fb);
+            side = 0;
+        } else {
+            fa /= if side == 1 { 2.0 } else { 1.0 };
+            side = 1;
+        }
+        (b, fb) = (c, fc);
+        if (a - b).abs() < SPEED_TOL_MPS || fc == 0.0 {
+            return c;
+        }
+    }
+    panic!("{mode:?} speed search over its budget of {SEARCH_BUDGET}");
+}
+
+/// Reference: Meijaard et al. (2007), Table 2: the weave and capsize speeds,
+/// and the step's first order as in the eigenvalue check (measured: the
+/// weave speed 1.7e-3 off at 1 ms, 4.1e-4 at 0.25 ms, 1.9e-5 extrapolated;
+/// the capsize speed 2.4e-5 off at both steps: a zero eigenvalue is a
+/// neighbouring equilibrium, which the step keeps exactly). Bug caught: the
+/// implicit machine right at 5 m/s only (a speed-dependent error: the slip
+/// damper c = K/|Vx| changes with speed), critical speeds whose remaining
+/// error is not the step's, and a capsize left nameless where its
+/// eigenvalue crosses zero (`naming::RATE_FLOOR_PER_S`).
+#[test]
+fn the_benchmark_bicycle_at_k_1e8_has_meijaards_critical_speeds() {
+    let v = benchmark(K);
+    let ratio = STEPS_S[0] / STEPS_S[1];
+    for (name, mode, bracket, reference) in [
+        ("weave", Mode::Weave, WEAVE_BRACKET, WEAVE_SPEED),
+        ("capsize", Mode::Capsize, CAPSIZE_BRACKET, CAPSIZE_SPEED),
+    ] {
+        let [coarse, fine] = STEPS_S.map(|dt| critical_speed(&v, &implicit(dt), mode, bracket));
+        let extrapolated = (ratio * fine - coarse) / (ratio - 1.0);
+        let rel = |x: f64| (x - reference).abs() / reference;
+        eprintln!(
+            "{name} speed: dt {} s {coarse:.6} ({:.2e}), dt {} s {fine:.6} ({:.2e}), extrapolated {extrapolated:.6} ({:.2e}), Meijaard {reference}",
+            STEPS_S[0],
+            rel(coarse),
+            STEPS_S[1],
+            rel(fine),
+            rel(extrapolated)
+        );
+        assert!(rel(fine) < QUARTER_STEP_TOL, "{name}: {fine}");
+        assert!(
+            rel(extrapolated) < EXTRAPOLATED_TOL,
+            "{name}: extrapolated {extrapolated}"
+        );
+    }
 }
 
 /// Reference: the same machine stepped explicitly, sub-stepped to

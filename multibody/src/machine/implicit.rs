@@ -38,8 +38,15 @@ const MOBILITY_PROBE_LOAD_FRACTION: f64 = 1e-3;
 pub(crate) const IMPLICIT_BUDGET: usize = 50;
 /// Halvings of a Newton step its line search may take [-].
 const LINE_SEARCH_HALVINGS: usize = 30;
-/// Residual of the end slips' equation that ends the iteration [m/s].
-pub(crate) const IMPLICIT_TOLERANCE_MPS: f64 = 1e-10;
+/// Residual of the end slips' equation that ends the iteration: this plus
+/// [`IMPLICIT_RELATIVE_TOLERANCE`] of the trial's largest slip velocity
+/// [m/s]. Near round-off, because the step map's finite differences
+/// (perturbations of 1e-6 of a 5 m/s state) see the residual as noise: at
+/// 1e-10 m/s it mixed the capsize and surge eigenvectors where their
+/// eigenvalues meet.
+pub(crate) const IMPLICIT_TOLERANCE_MPS: f64 = 1e-14;
+/// Relative part of the residual that ends the iteration [-].
+pub(crate) const IMPLICIT_RELATIVE_TOLERANCE: f64 = 1e-12;
 
 impl Machine {
     /// Replace `wheels`' Fx, Fy by the implicit step's for a step of `h` [s]
@@ -187,10 +194,11 @@ fn solve_end_slip(
     forces_now: &Vector4<f64>,
 ) -> Result<Vector4<f64>, ImplicitError> {
     let residual = |v: &Vector4<f64>| v - trial - mobility * (force_of(laws, v) - forces_now) * h;
+    let tolerance = IMPLICIT_TOLERANCE_MPS + IMPLICIT_RELATIVE_TOLERANCE * trial.amax();
     let mut v = *trial;
     let mut g = residual(&v);
     for iterations in 0..IMPLICIT_BUDGET {
-        if g.amax() <= IMPLICIT_TOLERANCE_MPS {
+        if g.amax() <= tolerance {
             return Ok(v);
         }
         let jacobian = Matrix4::identity() - mobility * slope_of(laws, &v) * h;
@@ -214,7 +222,7 @@ fn solve_end_slip(
             break;
         }
     }
-    if g.amax() <= IMPLICIT_TOLERANCE_MPS {
+    if g.amax() <= tolerance {
         Ok(v)
     } else {
         Err(ImplicitError {

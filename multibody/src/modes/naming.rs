@@ -33,6 +33,14 @@ pub const LATERAL_SHARE: f64 = 0.5;
 /// this rule [-].
 pub const TREAD_LAG_SHARE: f64 = 0.1;
 
+/// Smallest |λ| a mode's rates are divided by to compare them with its
+/// angles [1/s]. A rate is λ times its angle, so for λ → 0 (capsize at
+/// its critical speed) the rates carry only the step map's difference
+/// noise, and over |λ| that noise outweighs the angles: at 2.3e-8 1/s it
+/// made the benchmark's capsize steer-dominated, so nameless. Below this
+/// the rates count for what they are, a negligible motion.
+pub const RATE_FLOOR_PER_S: f64 = 1e-2;
+
 /// What a lateral mode moves, made comparable across units.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Participation {
@@ -86,7 +94,8 @@ pub fn eigenvector(
 }
 
 /// Lateral participation of an eigenvector `x` of continuous eigenvalue
-/// `lambda`: angles, and rates over |λ| as angles.
+/// `lambda`: angles, and rates over |λ| (at least [`RATE_FLOOR_PER_S`]) as
+/// angles.
 pub fn participation(
     layout: &StateLayout,
     x: &DVector<Complex<f64>>,
@@ -94,7 +103,7 @@ pub fn participation(
     w: &Weights,
 ) -> Participation {
     use Component::*;
-    let ln = lambda.norm().max(1e-9);
+    let ln = lambda.norm().max(RATE_FLOOR_PER_S);
     let v = w.speed.max(1e-9);
     let mut p = Participation::default();
     for (c, xi) in layout.components.iter().zip(x.iter()) {
