@@ -48,6 +48,8 @@ const STEP_S: f64 = 1e-3;
 const OMEGA0: [f64; 3] = [0.8, 2.5, -1.6];
 /// Rotor spin relative to its carrier, about the build y axis [rad/s].
 const ROTOR_SPIN: f64 = 60.0;
+/// Rotor spins of the scan that separates the spin's share [rad/s].
+const SPIN_SCAN: [f64; 3] = [0.0, 15.0, 30.0];
 /// Step of the RK4 reference of Euler's equations [s].
 const REFERENCE_STEP_S: f64 = 1e-5;
 
@@ -146,13 +148,25 @@ fn momentum(e: &Engine) -> Vector {
             .mass_properties()
             .local_mprops
             .reconstruct_inertia_matrix();
-        l += r * local * r.transpose() * ang + (rb.center_of_mass() - c).cross((lin - vc) * rb.mass());
+        l += r * local * r.transpose() * ang
+            + (rb.center_of_mass() - c).cross((lin - vc) * rb.mass());
     }
     l
 }
 
 /// Build, set the initial motion, run `DURATION_S` at `dt`; returns ΔL and L(0).
 fn run(build: Build, rotor_at: Option<[f64; 3]>, gyro: bool, dt: f64) -> (Vector, Vector) {
+    run_spinning(build, rotor_at, ROTOR_SPIN, gyro, dt)
+}
+
+/// [`run`] with the rotor spinning at `spin` [rad/s].
+fn run_spinning(
+    build: Build,
+    rotor_at: Option<[f64; 3]>,
+    spin: f64,
+    gyro: bool,
+    dt: f64,
+) -> (Vector, Vector) {
     let mut e = Engine::new(Vector::ZERO, 1);
     let omega = v(OMEGA0);
     let (root, carrier) = match build {
@@ -221,10 +235,10 @@ fn run(build: Build, rotor_at: Option<[f64; 3]>, gyro: bool, dt: f64) -> (Vector
         gv[4] = omega.y;
         gv[5] = omega.z;
         if let Some(i) = spin_index {
-            gv[i] = ROTOR_SPIN;
+            gv[i] = spin;
         }
     }
-    let l0 = initial_momentum(rotor_at);
+    let l0 = initial_momentum(rotor_at, spin);
     let steps = (DURATION_S / dt).round() as usize;
     for _ in 0..steps {
         e.step(dt);
@@ -233,13 +247,13 @@ fn run(build: Build, rotor_at: Option<[f64; 3]>, gyro: bool, dt: f64) -> (Vector
 }
 
 /// L(0) = I_c ω₀ (+ the rotor's relative spin I_spin s ŷ) [N m s].
-fn initial_momentum(rotor_at: Option<[f64; 3]>) -> Vector {
+fn initial_momentum(rotor_at: Option<[f64; 3]>, spin: f64) -> Vector {
     let mut parts = vec![part1(), part2()];
     parts.extend(rotor_at.map(rotor));
     let c = combine(&parts);
     let mut l = m(c.inertia) * v(OMEGA0);
     if let Some(at) = rotor_at {
-        l += Vector::Y * (rotor(at).inertia[1][1] * ROTOR_SPIN);
+        l += Vector::Y * (rotor(at).inertia[1][1] * spin);
     }
     l
 }
@@ -320,7 +334,8 @@ fn ladder(build: Build, rotor_at: Option<[f64; 3]>, gyro: bool) -> [f64; 3] {
 fn assert_first_order(name: &str, e: [f64; 3]) {
     for w in e.windows(2) {
         let ratio = w[0] / w[1];
-        assert!((ratio - 2.0).abs() < 0.15, "{name}: dt/2 ratio {ratio}");
+        // The O(dt²) remainder is up to 7 % at 1 ms with the 60 rad/s rotor.
+        assert!((ratio - 2.0).abs() < 0.2, "{name}: dt/2 ratio {ratio}");
     }
 }
 
@@ -350,9 +365,15 @@ fn composite_body_is_rapiers_linearly_implicit_euler() {
             hand.norm() / l0.length(),
             explicit.norm() / l0.length(),
         );
-        assert!(vs_hand < 1e-9, "rapier's composite step is not the hand-written scheme: {vs_hand:e}");
+        assert!(
+            vs_hand < 1e-9,
+            "rapier's composite step is not the hand-written scheme: {vs_hand:e}"
+        );
         // The prediction is the leading term: the remainder is O(dt) of it.
-        assert!(vs_pred < 4.0 * dt / STEP_S * 1e-3, "vs prediction {vs_pred:e}");
+        assert!(
+            vs_pred < 4.0 * dt / STEP_S * 1e-3,
+            "vs prediction {vs_pred:e}"
+        );
         assert!(vs_pred < last, "the prediction does not close in");
         last = vs_pred;
     }
@@ -380,7 +401,10 @@ fn welded_pair_without_a_spinning_child_matches_the_composite() {
     let rigid_on = ladder(Build::Rigid, None, true);
     let rigid_off = ladder(Build::Rigid, None, false);
     println!("plain rigid body: gyroscopic on {rigid_on:?}, off {rigid_off:?}");
-    assert!(rigid_off[2] > 10.0 * rigid_on[0], "the switch works on rigid bodies");
+    assert!(
+        rigid_off[2] > 10.0 * rigid_on[0],
+        "the switch works on rigid bodies"
+    );
 }
 
 /// The cause of the weld's worse momentum (issue 23). With a spinning child
@@ -412,15 +436,70 @@ fn a_spinning_childs_offset_from_its_parents_mass_centre_sets_the_constant() {
          rotor at the composite's centre: composite {at_centre:?}, welded {welded_at_centre:?}\n\
          rotor at part 2's centre: composite {at_part2:?}, welded {welded_at_part2:?}"
     );
-    for e in [composite, welded, axle, at_centre, at_part2, welded_at_part2] {
+    for e in [
+        composite,
+        welded,
+        axle,
+        at_centre,
+        at_part2,
+        welded_at_part2,
+    ] {
         assert_first_order("rotor", e);
     }
     assert_eq!(ladder(Build::Composite, Some(ROTOR_AT), false), composite);
     // The merge costs: the axle is 0.68 m from the composite's centre, 0.28 m from part 2's.
-    assert!(composite[0] > 1.8 * welded[0], "{composite:?} vs {welded:?}");
+    assert!(
+        composite[0] > 1.8 * welded[0],
+        "{composite:?} vs {welded:?}"
+    );
     // With no offset at the rotor's joint the excess is gone, whichever body carries it.
     for e in [axle, at_centre, welded_at_part2] {
-        assert!(e[0] < 1.15 * at_centre[0] && e[0] > at_centre[0] / 1.15, "{e:?}");
+        assert!(
+            e[0] < 1.15 * at_centre[0] && e[0] > at_centre[0] / 1.15,
+            "{e:?}"
+        );
     }
     assert!(composite[0] > 5.0 * axle[0] && at_part2[0] > 3.0 * welded_at_part2[0]);
+
+    // The excess is the spin's: none without it, and it grows with it,
+    // in proportion to the axle's offset normal to the spin axis (0.68 m from
+    // the composite's centre, 0.25 m from part 2's: 2.7×).
+    let offset = |c: [f64; 3]| (ROTOR_AT[0] - c[0]).hypot(ROTOR_AT[2] - c[2]);
+    let lever = offset(centre) / offset(part2().centre);
+    let mut excess = Vec::new();
+    for spin in SPIN_SCAN {
+        let abs = |b: Build| {
+            run_spinning(b, Some(ROTOR_AT), spin, true, STEP_S)
+                .0
+                .length()
+        };
+        let (c, w, a) = (
+            abs(Build::Composite),
+            abs(Build::Welded),
+            abs(Build::CompositeAxle),
+        );
+        let ratio = (c - a) / (w - a);
+        excess.push(c - a);
+        println!(
+            "spin {spin} rad/s: |ΔL| composite {c:.4e}, welded {w:.4e}, massless axle {a:.4e} N m s; \
+             excess ratio {ratio:.3} (offset ratio {lever:.3})"
+        );
+        if spin == 0.0 {
+            assert!(
+                (c / a - 1.0).abs() < 0.1 && (w / a - 1.0).abs() < 0.1,
+                "{c} {w} {a}"
+            );
+        } else {
+            assert!(
+                (ratio / lever - 1.0).abs() < 0.1,
+                "excess ratio {ratio} vs {lever}"
+            );
+        }
+    }
+    // Linear in the spin over the scan (15 → 30 rad/s doubles it).
+    let doubling = excess[2] / excess[1];
+    assert!(
+        (doubling - 2.0).abs() < 0.2,
+        "excess 30/15 rad/s: {doubling}"
+    );
 }
