@@ -7,6 +7,12 @@
 //! - Front frame (Mf, Gf, If about Gf in Σ4) = steering head (with the
 //!   stanchions and handlebar) + fork sliders + front wheel.
 //!
+//! With the suspension locked the swingarm and the fork sliders are welded
+//! to their frames, and the cut is coarser ([`split_welded`]): the main frame
+//! keeps the swingarm and the steering head the sliders, one rigid body
+//! each (issue 23), so that a remainder is only what the file's frame does
+//! not name, and two links fewer reach rapier.
+//!
 //! The frames' inertias include their wheel as a rigid body (spin inertia
 //! included); the wheels' own inertia is diag(diametral, spin, diametral).
 //! The engine flywheel is a massless rotor (inertia diag(J/2, J, J/2), a thin
@@ -84,7 +90,7 @@ pub struct Part {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Split {
     /// Main frame (remainder of the rear frame; includes the rider unless
-    /// the rider is a body of its own).
+    /// the rider is a body of its own, and the swingarm when `welded`).
     pub main_frame: Part,
     /// The rider, when a body of its own.
     pub rider: Option<Part>,
@@ -94,7 +100,8 @@ pub struct Split {
     pub rear_wheel: Part,
     /// Engine flywheel rotor (massless), geared to the rear wheel.
     pub flywheel: Option<Part>,
-    /// Steering head with stanchions and handlebar (remainder of the front frame).
+    /// Steering head with stanchions and handlebar (remainder of the front
+    /// frame; includes the sliders when `welded`).
     pub steering_head: Part,
     /// Fork sliders (unsprung).
     pub sliders: Part,
@@ -104,6 +111,10 @@ pub struct Split {
     pub rear_excess: M3,
     /// Inertia added to the front frame to make its remainder physical [kg m²].
     pub front_excess: M3,
+    /// The swingarm is inside `main_frame` and the sliders inside
+    /// `steering_head` (suspension locked: [`split_welded`]); `swingarm` and
+    /// `sliders` are then the file's parts, not bodies of their own.
+    pub welded: bool,
 }
 
 /// Mass, mass centre and inertia about that centre of a set of parts.
@@ -216,8 +227,30 @@ pub fn front_frame(v: &Vehicle, layout: &Layout) -> Part {
     }
 }
 
-/// Cut the vehicle's frames into the multibody's bodies.
+/// Cut the vehicle's frames into the multibody's bodies (suspension free:
+/// the swingarm and the sliders bodies of their own).
 pub fn split(v: &Vehicle, spec: &MultibodySpec, layout: &Layout) -> Result<Split, BuildError> {
+    split_with(v, spec, layout, false)
+}
+
+/// Cut the vehicle's frames for a locked suspension: the swingarm welded
+/// into the main frame and the sliders into the steering head, so each
+/// remainder is the frame less its wheel (and flywheel, and rider when a
+/// body of its own) only.
+pub fn split_welded(
+    v: &Vehicle,
+    spec: &MultibodySpec,
+    layout: &Layout,
+) -> Result<Split, BuildError> {
+    split_with(v, spec, layout, true)
+}
+
+fn split_with(
+    v: &Vehicle,
+    spec: &MultibodySpec,
+    layout: &Layout,
+    welded: bool,
+) -> Result<Split, BuildError> {
     let rider = Part {
         mass: spec.rider.mass,
         centre: layout.rider_centre,
@@ -240,14 +273,13 @@ pub fn split(v: &Vehicle, spec: &MultibodySpec, layout: &Layout) -> Result<Split
         centre: layout.gr,
         inertia: diag(fw.inertia / 2.0, fw.inertia, fw.inertia / 2.0),
     });
-    let mut rear_parts = vec![rider, swingarm, rear_wheel];
-    rear_parts.extend(flywheel);
     let rider_own = spec.rider.own_body;
-    let taken: Vec<Part> = if rider_own {
-        rear_parts.clone()
-    } else {
-        rear_parts[1..].to_vec()
-    };
+    // In the order the free cut has always taken them (the same bits).
+    let mut taken: Vec<Part> = Vec::new();
+    taken.extend(rider_own.then_some(rider));
+    taken.extend((!welded).then_some(swingarm));
+    taken.push(rear_wheel);
+    taken.extend(flywheel);
     let (main_frame, rear_excess) = remainder(rear_frame(v, layout), &taken, "main frame")?;
 
     let wf = &v.wheels.front;
@@ -261,11 +293,13 @@ pub fn split(v: &Vehicle, spec: &MultibodySpec, layout: &Layout) -> Result<Split
         centre: layout.slider_centre,
         inertia: rotate_tensor(rot_y(layout.caster), spec.fork.slider_inertia.matrix()),
     };
-    let (steering_head, front_excess) = remainder(
-        front_frame(v, layout),
-        &[sliders, front_wheel],
-        "steering head",
-    )?;
+    let front_taken: &[Part] = if welded {
+        &[front_wheel]
+    } else {
+        &[sliders, front_wheel]
+    };
+    let (steering_head, front_excess) =
+        remainder(front_frame(v, layout), front_taken, "steering head")?;
     Ok(Split {
         main_frame,
         rider: rider_own.then_some(rider),
@@ -277,6 +311,7 @@ pub fn split(v: &Vehicle, spec: &MultibodySpec, layout: &Layout) -> Result<Split
         front_wheel,
         rear_excess,
         front_excess,
+        welded,
     })
 }
 
@@ -334,14 +369,19 @@ impl Split {
 
     /// The bodies that make up the rear frame.
     pub fn rear_parts(&self) -> Vec<Part> {
-        let mut p = vec![self.main_frame, self.swingarm, self.rear_wheel];
+        let mut p = vec![self.main_frame];
+        p.extend((!self.welded).then_some(self.swingarm));
+        p.push(self.rear_wheel);
         p.extend(self.rider);
         p.extend(self.flywheel);
         p
     }
     /// The bodies that make up the front frame.
     pub fn front_parts(&self) -> Vec<Part> {
-        vec![self.steering_head, self.sliders, self.front_wheel]
+        let mut p = vec![self.steering_head];
+        p.extend((!self.welded).then_some(self.sliders));
+        p.push(self.front_wheel);
+        p
     }
 }
 
@@ -351,11 +391,11 @@ pub(crate) fn check_principal_frames(split: &Split) -> Result<(), crate::error::
     let named = [
         ("main frame", Some(&split.main_frame)),
         ("rider", split.rider.as_ref()),
-        ("swingarm", Some(&split.swingarm)),
+        ("swingarm", (!split.welded).then_some(&split.swingarm)),
         ("rear wheel", Some(&split.rear_wheel)),
         ("flywheel", split.flywheel.as_ref()),
         ("steering head", Some(&split.steering_head)),
-        ("fork sliders", Some(&split.sliders)),
+        ("fork sliders", (!split.welded).then_some(&split.sliders)),
         ("front wheel", Some(&split.front_wheel)),
     ];
     for (body, part) in named {

@@ -14,8 +14,10 @@
 //! gear is a multibody DOF coupling. Every joint coordinate is zero in the static configuration
 //! and follows the paper's signs: steer δ about the steering axis pointing
 //! down, wheel spin θ about the axle pointing right (θ̇ < 0 rolling forward),
-//! suspensions positive in compression. With the suspension locked the pivot
-//! and the fork are fixed joints at the static sag.
+//! suspensions positive in compression. With the suspension locked the
+//! swingarm and the sliders are no links at all: the split welds them into
+//! the main frame and the steering head ([`crate::bodies::split_welded`]),
+//! whose bodies then carry the axles (5 links for 9 DOF instead of 7).
 
 use rapier3d_f64::math::Vector;
 use rapier3d_f64::prelude::{
@@ -54,16 +56,16 @@ pub struct Rig {
     pub main_frame: RigidBodyHandle,
     /// Rider, when a body of its own.
     pub rider: Option<RigidBodyHandle>,
-    /// Swingarm.
-    pub swingarm: RigidBodyHandle,
+    /// Swingarm (None when welded into the main frame).
+    pub swingarm: Option<RigidBodyHandle>,
     /// Rear wheel.
     pub rear_wheel: RigidBodyHandle,
     /// Engine flywheel rotor, when the vehicle has one.
     pub flywheel: Option<RigidBodyHandle>,
     /// Steering head with stanchions.
     pub steering_head: RigidBodyHandle,
-    /// Fork sliders.
-    pub sliders: RigidBodyHandle,
+    /// Fork sliders (None when welded into the steering head).
+    pub sliders: Option<RigidBodyHandle>,
     /// Front wheel.
     pub front_wheel: RigidBodyHandle,
     /// The multibody holding them all.
@@ -88,17 +90,29 @@ impl Rig {
         let named = [
             (Some(self.main_frame), "main frame"),
             (self.rider, "rider"),
-            (Some(self.swingarm), "swingarm"),
+            (self.swingarm, "swingarm"),
             (Some(self.rear_wheel), "rear wheel"),
             (self.flywheel, "flywheel"),
             (Some(self.steering_head), "steering head"),
-            (Some(self.sliders), "fork sliders"),
+            (self.sliders, "fork sliders"),
             (Some(self.front_wheel), "front wheel"),
         ];
         named
             .into_iter()
             .find(|(b, _)| *b == Some(h))
             .map_or("body", |(_, n)| n)
+    }
+
+    /// The body the rear axle turns in: the swingarm, or the main frame it
+    /// is welded into.
+    pub fn rear_carrier(&self) -> RigidBodyHandle {
+        self.swingarm.unwrap_or(self.main_frame)
+    }
+
+    /// The body the front axle turns in: the sliders, or the steering head
+    /// they are welded into.
+    pub fn front_carrier(&self) -> RigidBodyHandle {
+        self.sliders.unwrap_or(self.steering_head)
     }
 }
 
@@ -110,14 +124,14 @@ fn rel(point: V3, centre: V3) -> Vector {
     to_engine(point) - to_engine(centre)
 }
 
-/// Build the machine in its static configuration. `ratio` is the rear
-/// flywheel's gear ratio [-].
+/// Build the machine in its static configuration; with `split.welded`
+/// (suspension locked) without swingarm and slider links. `ratio` is the
+/// rear flywheel's gear ratio [-].
 pub fn build(
     engine: &mut Engine,
     split: &Split,
     layout: &Layout,
     susp: &Suspensions,
-    locked: bool,
     ratio: f64,
 ) -> Rig {
     let right = to_engine([0.0, 1.0, 0.0]);
@@ -126,28 +140,28 @@ pub fn build(
     let m_c = split.main_frame.centre;
 
     // Rear: swingarm, wheel, flywheel, rider.
-    let swingarm = add(engine, &split.swingarm);
-    let s_c = split.swingarm.centre;
     let lever = susp.lever;
     let sw = &susp.swingarm;
-    if locked {
-        let j = FixedJointBuilder::new()
-            .local_anchor1(rel(layout.pivot, m_c))
-            .local_anchor2(rel(layout.pivot, s_c));
-        engine.attach(main, swingarm, j);
-    } else {
+    let swingarm = (!split.welded).then(|| {
+        let swingarm = add(engine, &split.swingarm);
+        let s_c = split.swingarm.centre;
         // Axle up is a positive rotation about the paper's left (−y) axis.
         let j = RevoluteJointBuilder::new(-right)
             .local_anchor1(rel(layout.pivot, m_c))
             .local_anchor2(rel(layout.pivot, s_c))
             .limits([-sw.sag / lever, (sw.travel - sw.sag) / lever]);
         engine.attach(main, swingarm, j);
-    }
+        swingarm
+    });
+    let (rear_carrier, rc_c) = match swingarm {
+        Some(h) => (h, split.swingarm.centre),
+        None => (main, m_c),
+    };
     let rear_wheel = add(engine, &split.rear_wheel);
     let j = RevoluteJointBuilder::new(right)
-        .local_anchor1(rel(layout.rear_axle, s_c))
+        .local_anchor1(rel(layout.rear_axle, rc_c))
         .local_anchor2(Vector::ZERO);
-    engine.attach(swingarm, rear_wheel, j);
+    engine.attach(rear_carrier, rear_wheel, j);
     let flywheel = split.flywheel.map(|f| {
         let h = add(engine, &f);
         let j = RevoluteJointBuilder::new(right)
@@ -172,26 +186,25 @@ pub fn build(
         .local_anchor1(rel(layout.steer_point, m_c))
         .local_anchor2(rel(layout.steer_point, h_c));
     engine.attach(main, head, j);
-    let sliders = add(engine, &split.sliders);
-    let sl_c = split.sliders.centre;
     let fk = &susp.fork;
-    if locked {
-        let j = FixedJointBuilder::new()
-            .local_anchor1(rel(sl_c, h_c))
-            .local_anchor2(Vector::ZERO);
-        engine.attach(head, sliders, j);
-    } else {
+    let sliders = (!split.welded).then(|| {
+        let sliders = add(engine, &split.sliders);
         let j = PrismaticJointBuilder::new(-down_axis)
-            .local_anchor1(rel(sl_c, h_c))
+            .local_anchor1(rel(split.sliders.centre, h_c))
             .local_anchor2(Vector::ZERO)
             .limits([-fk.sag, fk.travel - fk.sag]);
         engine.attach(head, sliders, j);
-    }
+        sliders
+    });
+    let (front_carrier, fc_c) = match sliders {
+        Some(h) => (h, split.sliders.centre),
+        None => (head, h_c),
+    };
     let front_wheel = add(engine, &split.front_wheel);
     let j = RevoluteJointBuilder::new(right)
-        .local_anchor1(rel(layout.front_axle, sl_c))
+        .local_anchor1(rel(layout.front_axle, fc_c))
         .local_anchor2(Vector::ZERO);
-    engine.attach(sliders, front_wheel, j);
+    engine.attach(front_carrier, front_wheel, j);
 
     engine.remove_joint_damping();
     let mbs = &mut engine.sets.multibody_joints;
@@ -217,11 +230,11 @@ pub fn build(
         sliders,
         front_wheel,
         multibody,
-        swingarm_dof: (!locked).then(|| dof(mbs, swingarm, ANGULAR_X)),
+        swingarm_dof: swingarm.map(|h| dof(mbs, h, ANGULAR_X)),
         rear_spin,
         flywheel_dof,
         steer: dof(mbs, head, ANGULAR_X),
-        fork_dof: (!locked).then(|| dof(mbs, sliders, LINEAR_X)),
+        fork_dof: sliders.map(|h| dof(mbs, h, LINEAR_X)),
         front_spin: dof(mbs, front_wheel, ANGULAR_X),
     };
     if let Some(fd) = flywheel_dof {

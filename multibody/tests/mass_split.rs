@@ -8,7 +8,7 @@
 
 mod common;
 
-use multibody::bodies::split;
+use multibody::bodies::{split, split_welded};
 use multibody::layout::Layout;
 use vehicle::{Inertia, Vehicle};
 
@@ -280,7 +280,80 @@ fn split_recovers_bodies_known_by_hand() {
         let zero = [[0.0; 3]; 3];
         assert!(max_diff(s.front_excess, zero) == 0.0, "front corrected");
         assert!(max_diff(s.rear_excess, zero) == 0.0, "rear corrected");
+
+        // Welded (suspension locked): the sliders inside the steering head,
+        // the swingarm inside the main frame (and the rider unless its own).
+        let w = split_welded(&v, &spec, &layout).expect("welded split");
+        assert!(w.welded && !s.welded);
+        assert_body(
+            "welded steering head",
+            &w.steering_head,
+            &weld(&[&head, &sliders]),
+        );
+        let main_welded = if own {
+            weld(&[&main, &swingarm])
+        } else {
+            weld(&[&main, &rider, &swingarm])
+        };
+        assert_body("welded main frame", &w.main_frame, &main_welded);
+        assert!(
+            max_diff(w.front_excess, zero) == 0.0,
+            "welded front corrected"
+        );
+        assert!(
+            max_diff(w.rear_excess, zero) == 0.0,
+            "welded rear corrected"
+        );
+        assert_eq!(w.front_parts().len(), 2, "steering head and wheel");
+        assert_eq!(w.rear_parts().len(), s.rear_parts().len() - 1);
     }
+}
+
+/// The rigid union of `bodies`: total mass, mass centre, inertia about it (Σ2).
+fn weld(bodies: &[&Body]) -> Body {
+    let mass: f64 = bodies.iter().map(|b| b.mass).sum();
+    let mut centre = [0.0; 3];
+    for (k, c) in centre.iter_mut().enumerate() {
+        *c = bodies.iter().map(|b| b.mass * b.centre[k]).sum::<f64>() / mass;
+    }
+    Body {
+        mass,
+        centre,
+        inertia: about(bodies, centre, sigma4(0.0)),
+    }
+}
+
+/// Reference: the bodies of the rigid union, counted. With the suspension
+/// locked the swingarm and the sliders are no links of their own (issue 23:
+/// two links fewer per step), and every engine body still carries its part.
+/// Bug caught: welded parts left as links (the same count as the free machine).
+#[test]
+fn the_locked_machine_has_two_bodies_fewer() {
+    let free = common::machine(&multibody::Config::default());
+    let locked = common::machine(&multibody::Config::equivalent());
+    let (nf, nl) = (
+        free.engine_mass_errors().len(),
+        locked.engine_mass_errors().len(),
+    );
+    assert_eq!(nl + 2, nf, "free {nf} bodies, locked {nl}");
+    for (mass_err, inertia_err) in locked.engine_mass_errors() {
+        assert!(
+            mass_err < 1e-9 && inertia_err < 1e-9,
+            "{mass_err:e} {inertia_err:e}"
+        );
+    }
+    let mass = |m: &multibody::Machine| {
+        m.split()
+            .rear_parts()
+            .iter()
+            .chain(&m.split().front_parts())
+            .map(|p| p.mass)
+            .sum::<f64>()
+    };
+    assert!(
+        (mass(&free) - mass(&locked)).abs() < TOL,
+        "the same total mass"
+    );
 }
 
 /// Reference: rapier's own mass properties of the built bodies. Catches the

@@ -9,7 +9,7 @@ use rapier3d_f64::prelude::RigidBodyHandle;
 use vehicle::{Vehicle, WheelId};
 
 use crate::axes::tensor_to_engine;
-use crate::bodies::{Split, check_principal_frames, split};
+use crate::bodies::{Split, check_principal_frames, split, split_welded};
 use crate::config::{
     Config, EQUIVALENT_RADIAL_DAMPING_RATIO, EQUIVALENT_RADIAL_STIFFNESS_SCALE, Suspension, TireLaw,
 };
@@ -123,7 +123,13 @@ impl Description {
             &spec,
             [tires[0].radial_stiffness, tires[1].radial_stiffness],
         );
-        let split = split(vehicle, &spec, &layout)?;
+        // Locked, the swingarm and the sliders are welded: one body each
+        // with their frames (issue 23).
+        let split = if config.suspension == Suspension::Locked {
+            split_welded(vehicle, &spec, &layout)?
+        } else {
+            split(vehicle, &spec, &layout)?
+        };
         check_principal_frames(&split)?;
         let susp = suspensions(vehicle, &spec, &split, &layout);
         let ground = Ground::new(&config.road);
@@ -133,14 +139,16 @@ impl Description {
             Vector::ZERO
         };
         let (_, rig) = world(vehicle, &config, &split, &layout, &susp, gravity);
-        let mut inertias = vec![
-            (rig.main_frame, split.main_frame),
-            (rig.swingarm, split.swingarm),
-            (rig.rear_wheel, split.rear_wheel),
-            (rig.steering_head, split.steering_head),
-            (rig.sliders, split.sliders),
-            (rig.front_wheel, split.front_wheel),
-        ];
+        let mut inertias = vec![(rig.main_frame, split.main_frame)];
+        if let Some(h) = rig.swingarm {
+            inertias.push((h, split.swingarm));
+        }
+        inertias.push((rig.rear_wheel, split.rear_wheel));
+        inertias.push((rig.steering_head, split.steering_head));
+        if let Some(h) = rig.sliders {
+            inertias.push((h, split.sliders));
+        }
+        inertias.push((rig.front_wheel, split.front_wheel));
         if let (Some(h), Some(p)) = (rig.rider, split.rider) {
             inertias.push((h, p));
         }
@@ -211,13 +219,11 @@ fn world(
     gravity: Vector,
 ) -> (Engine, Rig) {
     let mut engine = Engine::new(gravity, config.substeps);
-    let locked = config.suspension == Suspension::Locked;
     let rig = build(
         &mut engine,
         split,
         layout,
         susp,
-        locked,
         vehicle.flywheels.rear.ratio,
     );
     (engine, rig)

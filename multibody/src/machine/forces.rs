@@ -16,8 +16,8 @@ impl Machine {
     pub(crate) fn apply_forces(&mut self, inputs: &Inputs, wheels: &[WheelEval; 2]) {
         let main = self.body(self.desc.rig.main_frame);
         let head = self.body(self.desc.rig.steering_head);
-        let sliders = self.body(self.desc.rig.sliders);
-        let swingarm = self.body(self.desc.rig.swingarm);
+        let sliders = self.body(self.desc.rig.front_carrier());
+        let swingarm = self.body(self.desc.rig.rear_carrier());
         let fork = self.fork_state();
         let swing = self.swingarm_state();
         let steer_rate = self.rate(self.desc.rig.steer);
@@ -29,11 +29,11 @@ impl Machine {
         for h in [
             Some(rig.main_frame),
             rig.rider,
-            Some(rig.swingarm),
+            rig.swingarm,
             Some(rig.rear_wheel),
             rig.flywheel,
             Some(rig.steering_head),
-            Some(rig.sliders),
+            rig.sliders,
             Some(rig.front_wheel),
         ]
         .into_iter()
@@ -60,13 +60,13 @@ impl Machine {
         torque_pair(
             bodies,
             rig.rear_wheel,
-            rig.swingarm,
+            rig.rear_carrier(),
             -right_sw * inputs.tau_rear,
         );
         torque_pair(
             bodies,
             rig.front_wheel,
-            rig.sliders,
+            rig.front_carrier(),
             -right_sl * inputs.tau_front,
         );
         let damper = if damped {
@@ -81,21 +81,15 @@ impl Machine {
             axis * (inputs.tau_steer - damper),
         );
         // Suspensions.
-        if rig.fork_dof.is_some() {
+        if let (Some(_), Some(sl)) = (rig.fork_dof, rig.sliders) {
             let up = head.rotation * to_engine(d.layout.steer_axis_down) * -1.0;
             let f = d.susp.fork.force(fork.0, fork.1, damped);
-            force_pair(
-                bodies,
-                rig.sliders,
-                rig.steering_head,
-                -up * f,
-                sliders.position,
-            );
+            force_pair(bodies, sl, rig.steering_head, -up * f, sliders.position);
         }
-        if rig.swingarm_dof.is_some() {
+        if let (Some(_), Some(sw)) = (rig.swingarm_dof, rig.swingarm) {
             let left = main.rotation * to_engine([0.0, -1.0, 0.0]);
             let t = d.susp.swingarm.force(swing.0, swing.1, damped) * d.susp.lever;
-            torque_pair(bodies, rig.swingarm, rig.main_frame, -left * t);
+            torque_pair(bodies, sw, rig.main_frame, -left * t);
         }
         // Drag at the centre of pressure (a point of the main frame).
         if d.config.aero {

@@ -19,16 +19,17 @@ pub const MIN_BOX_EDGE_M: f64 = 0.02;
 
 impl Machine {
     /// The bodies with their handles, in [`Body::ALL`] order (the rider only
-    /// when a body of its own; the flywheel, inside the main frame, not shown).
+    /// when a body of its own, the swingarm and sliders only when not welded
+    /// into their frames; the flywheel, inside the main frame, not shown).
     fn shown_bodies(&self) -> Vec<(Body, RigidBodyHandle)> {
         let r = &self.desc.rig;
         [
             (Body::RearFrame, Some(r.main_frame)),
             (Body::Rider, r.rider),
-            (Body::Swingarm, Some(r.swingarm)),
+            (Body::Swingarm, r.swingarm),
             (Body::RearWheel, Some(r.rear_wheel)),
             (Body::FrontFrame, Some(r.steering_head)),
-            (Body::ForkSliders, Some(r.sliders)),
+            (Body::ForkSliders, r.sliders),
             (Body::FrontWheel, Some(r.front_wheel)),
         ]
         .into_iter()

@@ -75,7 +75,7 @@ impl View for Machine {
         let rear = [
             Some(r.main_frame),
             r.rider,
-            Some(r.swingarm),
+            r.swingarm,
             Some(r.rear_wheel),
             r.flywheel,
         ];
