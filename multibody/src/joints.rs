@@ -14,10 +14,12 @@
 //! gear is a multibody DOF coupling. Every joint coordinate is zero in the static configuration
 //! and follows the paper's signs: steer δ about the steering axis pointing
 //! down, wheel spin θ about the axle pointing right (θ̇ < 0 rolling forward),
-//! suspensions positive in compression. With the suspension locked the
-//! swingarm and the sliders are no links at all: the split welds them into
-//! the main frame and the steering head ([`crate::bodies::split_welded`]),
-//! whose bodies then carry the axles (5 links for 9 DOF instead of 7).
+//! suspensions positive in compression. With the suspension locked the pivot
+//! and the fork are fixed joints at the static sag; in the equivalence
+//! configuration the swingarm and the sliders are no links at all: the
+//! split welds them into the main frame and the steering head
+//! ([`crate::bodies::split_welded`]), whose bodies then carry the axles (5
+//! links for 9 DOF instead of 7).
 
 use rapier3d_f64::math::Vector;
 use rapier3d_f64::prelude::{
@@ -125,13 +127,15 @@ fn rel(point: V3, centre: V3) -> Vector {
 }
 
 /// Build the machine in its static configuration; with `split.welded`
-/// (suspension locked) without swingarm and slider links. `ratio` is the
-/// rear flywheel's gear ratio [-].
+/// (the equivalence configuration) without swingarm and slider links, else
+/// with `locked` the pivot and the fork fixed joints at the static sag.
+/// `ratio` is the rear flywheel's gear ratio [-].
 pub fn build(
     engine: &mut Engine,
     split: &Split,
     layout: &Layout,
     susp: &Suspensions,
+    locked: bool,
     ratio: f64,
 ) -> Rig {
     let right = to_engine([0.0, 1.0, 0.0]);
@@ -145,12 +149,19 @@ pub fn build(
     let swingarm = (!split.welded).then(|| {
         let swingarm = add(engine, &split.swingarm);
         let s_c = split.swingarm.centre;
-        // Axle up is a positive rotation about the paper's left (−y) axis.
-        let j = RevoluteJointBuilder::new(-right)
-            .local_anchor1(rel(layout.pivot, m_c))
-            .local_anchor2(rel(layout.pivot, s_c))
-            .limits([-sw.sag / lever, (sw.travel - sw.sag) / lever]);
-        engine.attach(main, swingarm, j);
+        if locked {
+            let j = FixedJointBuilder::new()
+                .local_anchor1(rel(layout.pivot, m_c))
+                .local_anchor2(rel(layout.pivot, s_c));
+            engine.attach(main, swingarm, j);
+        } else {
+            // Axle up is a positive rotation about the paper's left (−y) axis.
+            let j = RevoluteJointBuilder::new(-right)
+                .local_anchor1(rel(layout.pivot, m_c))
+                .local_anchor2(rel(layout.pivot, s_c))
+                .limits([-sw.sag / lever, (sw.travel - sw.sag) / lever]);
+            engine.attach(main, swingarm, j);
+        }
         swingarm
     });
     let (rear_carrier, rc_c) = match swingarm {
@@ -189,11 +200,19 @@ pub fn build(
     let fk = &susp.fork;
     let sliders = (!split.welded).then(|| {
         let sliders = add(engine, &split.sliders);
-        let j = PrismaticJointBuilder::new(-down_axis)
-            .local_anchor1(rel(split.sliders.centre, h_c))
-            .local_anchor2(Vector::ZERO)
-            .limits([-fk.sag, fk.travel - fk.sag]);
-        engine.attach(head, sliders, j);
+        let sl_c = split.sliders.centre;
+        if locked {
+            let j = FixedJointBuilder::new()
+                .local_anchor1(rel(sl_c, h_c))
+                .local_anchor2(Vector::ZERO);
+            engine.attach(head, sliders, j);
+        } else {
+            let j = PrismaticJointBuilder::new(-down_axis)
+                .local_anchor1(rel(sl_c, h_c))
+                .local_anchor2(Vector::ZERO)
+                .limits([-fk.sag, fk.travel - fk.sag]);
+            engine.attach(head, sliders, j);
+        }
         sliders
     });
     let (front_carrier, fc_c) = match sliders {
@@ -230,11 +249,11 @@ pub fn build(
         sliders,
         front_wheel,
         multibody,
-        swingarm_dof: swingarm.map(|h| dof(mbs, h, ANGULAR_X)),
+        swingarm_dof: swingarm.filter(|_| !locked).map(|h| dof(mbs, h, ANGULAR_X)),
         rear_spin,
         flywheel_dof,
         steer: dof(mbs, head, ANGULAR_X),
-        fork_dof: sliders.map(|h| dof(mbs, h, LINEAR_X)),
+        fork_dof: sliders.filter(|_| !locked).map(|h| dof(mbs, h, LINEAR_X)),
         front_spin: dof(mbs, front_wheel, ANGULAR_X),
     };
     if let Some(fd) = flywheel_dof {

@@ -323,12 +323,13 @@ fn weld(bodies: &[&Body]) -> Body {
     }
 }
 
-/// Reference: the bodies of the rigid union, counted. With the suspension
-/// locked the swingarm and the sliders are no links of their own (issue 23:
-/// two links fewer per step), and every engine body still carries its part.
-/// Bug caught: welded parts left as links (the same count as the free machine).
+/// Reference: the bodies of the rigid union, counted. In the equivalence
+/// configuration the swingarm and the sliders are no links of their own
+/// (issue 23: two links fewer per step), and every engine body still
+/// carries its part. Bug caught: welded parts left as links (the same count
+/// as the free machine).
 #[test]
-fn the_locked_machine_has_two_bodies_fewer() {
+fn the_equivalent_machine_has_two_bodies_fewer() {
     let free = common::machine(&multibody::Config::default());
     let locked = common::machine(&multibody::Config::equivalent());
     let (nf, nl) = (

@@ -123,14 +123,23 @@ impl Description {
             &spec,
             [tires[0].radial_stiffness, tires[1].radial_stiffness],
         );
-        // Locked, the swingarm and the sliders are welded: one body each
-        // with their frames (issue 23).
-        let split = if config.suspension == Suspension::Locked {
-            split_welded(vehicle, &spec, &layout)?
+        // The free cut is checked whatever the suspension, so that a file
+        // is refused by both machines alike (a frame of 1e30 kg has no
+        // principal frame as cut for the free machine).
+        let free = split(vehicle, &spec, &layout)?;
+        check_principal_frames(&free)?;
+        // In the equivalence configuration the swingarm and the sliders are
+        // welded: one body each with their frames (issue 23; 0.7× the step).
+        // Only there: with the 7 links a locked free flight keeps dL/dt = τ
+        // twice as well (`tests/conservation.rs`: 1.0e-4 against 2.1e-4 of
+        // |L| at a 0.125 ms step), and the full machine's results stay put.
+        let split = if config.equivalent {
+            let welded = split_welded(vehicle, &spec, &layout)?;
+            check_principal_frames(&welded)?;
+            welded
         } else {
-            split(vehicle, &spec, &layout)?
+            free
         };
-        check_principal_frames(&split)?;
         let susp = suspensions(vehicle, &spec, &split, &layout);
         let ground = Ground::new(&config.road);
         let gravity = if config.gravity {
@@ -219,11 +228,13 @@ fn world(
     gravity: Vector,
 ) -> (Engine, Rig) {
     let mut engine = Engine::new(gravity, config.substeps);
+    let locked = config.suspension == Suspension::Locked;
     let rig = build(
         &mut engine,
         split,
         layout,
         susp,
+        locked,
         vehicle.flywheels.rear.ratio,
     );
     (engine, rig)
