@@ -131,8 +131,9 @@ impl Description {
         // In the equivalence configuration the swingarm and the sliders are
         // welded: one body each with their frames (issue 23; 0.7× the step).
         // Only there: with the 7 links a locked free flight keeps dL/dt = τ
-        // twice as well (`tests/conservation.rs`: 1.0e-4 against 2.1e-4 of
-        // |L| at a 0.125 ms step), and the full machine's results stay put.
+        // 3.5× better (`tests/conservation.rs`: 5.9e-5 against 2.1e-4 of
+        // |L| at a 0.125 ms step, 4.5e-4 against 1.5e-3 at 1 ms), and the
+        // full machine's results stay put.
         let split = if config.equivalent {
             let welded = split_welded(vehicle, &spec, &layout)?;
             check_principal_frames(&welded)?;
