@@ -9,7 +9,9 @@ use vehicle::WheelId;
 use interface::scene::inertia_box;
 use interface::{Body, BodyShape, ContactForce, Pose, Scene, Shape};
 
-use crate::axes::to_paper;
+use rapier3d_f64::math::Vector;
+
+use crate::axes::{V3, to_engine, to_paper};
 use crate::bodies::Part;
 use crate::machine::Machine;
 use crate::wheel::WheelEval;
@@ -18,22 +20,45 @@ use crate::wheel::WheelEval;
 pub const MIN_BOX_EDGE_M: f64 = 0.02;
 
 impl Machine {
-    /// The bodies with their handles, in [`Body::ALL`] order (the rider only
-    /// when a body of its own, the swingarm and sliders only when not welded
-    /// into their frames; the flywheel, inside the main frame, not shown).
-    fn shown_bodies(&self) -> Vec<(Body, RigidBodyHandle)> {
+    /// The bodies with the handle of the rapier body that carries each and
+    /// the part's mass centre in that body's axes, in [`Body::ALL`] order
+    /// (the rider only when a body of its own; the swingarm and sliders
+    /// welded into their frames in the equivalence configuration are shown
+    /// where the weld holds them; the flywheel, inside the main frame, not
+    /// shown).
+    fn shown_bodies(&self) -> Vec<(Body, RigidBodyHandle, Vector)> {
         let r = &self.desc.rig;
+        let s = &self.desc.split;
+        // A welded part sits at its static offset from its carrier's centre
+        // (bodies are built unrotated: the static axes are the body's).
+        let welded = |own: Option<RigidBodyHandle>, carrier: RigidBodyHandle, part: V3, at: V3| {
+            own.map_or((carrier, to_engine(part) - to_engine(at)), |h| {
+                (h, Vector::ZERO)
+            })
+        };
+        let (sw, sw_at) = welded(
+            r.swingarm,
+            r.main_frame,
+            s.swingarm.centre,
+            s.main_frame.centre,
+        );
+        let (sl, sl_at) = welded(
+            r.sliders,
+            r.steering_head,
+            s.sliders.centre,
+            s.steering_head.centre,
+        );
         [
-            (Body::RearFrame, Some(r.main_frame)),
-            (Body::Rider, r.rider),
-            (Body::Swingarm, r.swingarm),
-            (Body::RearWheel, Some(r.rear_wheel)),
-            (Body::FrontFrame, Some(r.steering_head)),
-            (Body::ForkSliders, r.sliders),
-            (Body::FrontWheel, Some(r.front_wheel)),
+            (Body::RearFrame, Some((r.main_frame, Vector::ZERO))),
+            (Body::Rider, r.rider.map(|h| (h, Vector::ZERO))),
+            (Body::Swingarm, Some((sw, sw_at))),
+            (Body::RearWheel, Some((r.rear_wheel, Vector::ZERO))),
+            (Body::FrontFrame, Some((r.steering_head, Vector::ZERO))),
+            (Body::ForkSliders, Some((sl, sl_at))),
+            (Body::FrontWheel, Some((r.front_wheel, Vector::ZERO))),
         ]
         .into_iter()
-        .filter_map(|(b, h)| h.map(|h| (b, h)))
+        .filter_map(|(b, h)| h.map(|(h, at)| (b, h, at)))
         .collect()
     }
 
@@ -42,7 +67,7 @@ impl Machine {
         let bodies = self
             .shown_bodies()
             .into_iter()
-            .map(|(b, h)| {
+            .map(|(b, h, offset)| {
                 // The pose only: `Machine::body` would also work out the
                 // body's velocity from the multibody's Jacobian.
                 let at = self.state.sets.bodies[h].position();
@@ -50,7 +75,7 @@ impl Machine {
                 // The half turn about x between the axes conjugates a
                 // rotation's quaternion into (w, x, −y, −z).
                 let pose = Pose {
-                    position: to_paper(at.translation),
+                    position: to_paper(at.translation + q * offset),
                     orientation: [q.w, q.x, -q.y, -q.z],
                 };
                 (b, pose)
@@ -90,7 +115,7 @@ impl Machine {
         };
         self.shown_bodies()
             .into_iter()
-            .map(|(body, _)| BodyShape {
+            .map(|(body, ..)| BodyShape {
                 body,
                 shape: match body {
                     Body::RearFrame => part(&s.main_frame),
