@@ -109,3 +109,70 @@ fn free_fall_conserves_energy_with_joints_moving() {
     // The suspensions oscillated inside their travel.
     assert!(o.fork_travel > 0.0 && o.fork_travel < 0.12);
 }
+
+/// |ΔL − τt| [N m s] and |L0| [N m s] of the momentum check above at step
+/// `dt` [s], rolling at `speed` [m/s], with the equivalence configuration's
+/// weld (5 links: swingarm and sliders merged into their frames) or without.
+fn momentum_error(welded: bool, speed: f64, dt: f64) -> (f64, f64) {
+    let torque = [2.0, -1.5, 1.0];
+    let duration = 2.0;
+    let config = Config {
+        dt_s: dt,
+        suspension: Suspension::Locked,
+        equivalent: welded,
+        ..Config::free_flight()
+    };
+    let mut m = common::machine(&config);
+    m.set_straight_running(speed);
+    m.set_steer_rate(STEER_RATE);
+    m.set_external_torque(torque);
+    let l0 = m.angular_momentum();
+    m.advance(&Inputs::default(), duration)
+        .expect("free flight");
+    let l1 = m.angular_momentum();
+    let expected = torque.map(|x| x * duration);
+    let change = [l1[0] - l0[0], l1[1] - l0[1], l1[2] - l0[2]];
+    (common::dist(change, expected), common::norm(l0))
+}
+
+/// The weld's momentum cost is the wheels' spin, as `tests/composite_momentum.rs`
+/// measures on a bare body: rapier linearizes a spinning child's J̇ term
+/// with the child's angular velocity crossed with the axle's offset from
+/// its parent's mass centre, and the weld moves that centre away from the
+/// axles (rear 0.275 → 0.618 m, front 0.150 → 0.498 m normal to the spin
+/// axis). Reference: the same check with the wheels still (the weld changes
+/// no physics, so the two machines must agree) and the first order of
+/// rapier's step. Bug caught: a weld whose merged inertia or wheel anchors
+/// are wrong (an error at rest, or one that does not fall with dt); a bound
+/// that silently grows (measured: 1.49e-3 of |L0| at 1 ms, 7.8e-4 at 0.5 ms,
+/// 3.3× the 7 links' 4.5e-4 and 2.3e-4).
+#[test]
+fn the_welds_extra_momentum_error_is_the_wheels_spin() {
+    let half = multibody::config::DEFAULT_STEP_S / 2.0;
+    let (still_welded, _) = momentum_error(true, 0.0, multibody::config::DEFAULT_STEP_S);
+    let (still_links, _) = momentum_error(false, 0.0, multibody::config::DEFAULT_STEP_S);
+    let (coarse, l0) = momentum_error(true, 15.0, multibody::config::DEFAULT_STEP_S);
+    let (fine, _) = momentum_error(true, 15.0, half);
+    let (links, _) = momentum_error(false, 15.0, multibody::config::DEFAULT_STEP_S);
+    println!(
+        "wheels still: |ΔL − τt| welded {still_welded:.4e}, 7 links {still_links:.4e} N m s; \
+         15 m/s (|L0| {l0:.2} N m s): welded {:.3e} at 1 ms, {:.3e} at 0.5 ms, 7 links {:.3e} at 1 ms (of |L0|)",
+        coarse / l0,
+        fine / l0,
+        links / l0
+    );
+    assert!(
+        (still_welded / still_links - 1.0).abs() < 0.1,
+        "{still_welded:e} vs {still_links:e}"
+    );
+    assert!((coarse / fine - 2.0).abs() < 0.2, "order {}", coarse / fine);
+    assert!(
+        coarse / l0 < 1.6e-3,
+        "welded {:.3e} of |L0| at 1 ms",
+        coarse / l0
+    );
+    assert!(
+        coarse > 2.0 * links,
+        "the spin's share did not grow with the offsets"
+    );
+}
