@@ -130,10 +130,12 @@ impl Description {
         check_principal_frames(&free)?;
         // In the equivalence configuration the swingarm and the sliders are
         // welded: one body each with their frames (issue 23; 0.7× the step).
-        // Only there: with the 7 links a locked free flight keeps dL/dt = τ
-        // 3.5× better (`tests/conservation.rs`: 5.9e-5 against 2.1e-4 of
-        // |L| at a 0.125 ms step, 4.5e-4 against 1.5e-3 at 1 ms), and the
-        // full machine's results stay put.
+        // Only there: a locked free flight keeps its 7 links, whose wheels
+        // sit closer to their parents' mass centres, and rapier's
+        // linearization of a spinning child's J̇ term costs in proportion to
+        // that offset (`tests/conservation.rs`: dL/dt = τ to 4.5e-4 of |L| at
+        // 1 ms with 7 links, 1.49e-3 welded; `tests/composite_momentum.rs`,
+        // docs/multibody-performance.md).
         let split = if config.equivalent {
             let welded = split_welded(vehicle, &spec, &layout)?;
             check_principal_frames(&welded)?;
