@@ -417,9 +417,13 @@ fn welded_pair_without_a_spinning_child_matches_the_composite() {
 /// away from the axle, so the same rotor costs more. Reference: the same
 /// rotor carried by a massless link welded at its centre (offset zero, the
 /// physics unchanged) and the rotor at the composite's mass centre; both
-/// runs must come back to the no-offset error. Bug caught: an error that
-/// is not this (the massless axle would not remove it), or the weld built
-/// with the wrong parent for the wheel.
+/// runs must come back to the no-offset error. Checked against rapier
+/// patched at that one term (`parent_rb` for `rb` in the `shift02` Coriolis
+/// block, multibody.rs:925 of 0.36.1): composite, welded and massless-axle
+/// runs then all give 2.1095e-3 at 1 ms, and this test fails, as it must
+/// when rapier changes the term. Bug caught: an error that is not this (the
+/// massless axle would not remove it), or the weld built with the wrong
+/// parent for the wheel.
 #[test]
 fn a_spinning_childs_offset_from_its_parents_mass_centre_sets_the_constant() {
     let centre = combine(&[part1(), part2()]).centre;

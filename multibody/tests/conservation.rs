@@ -145,7 +145,8 @@ fn momentum_error(welded: bool, speed: f64, dt: f64) -> (f64, f64) {
 /// rapier's step. Bug caught: a weld whose merged inertia or wheel anchors
 /// are wrong (an error at rest, or one that does not fall with dt); a bound
 /// that silently grows (measured: 1.49e-3 of |L0| at 1 ms, 7.8e-4 at 0.5 ms,
-/// 3.3× the 7 links' 4.5e-4 and 2.3e-4).
+/// 3.3× the 7 links' 4.5e-4 and 2.3e-4; with rapier's term patched both
+/// machines give 1.4e-5, docs/multibody-performance.md).
 #[test]
 fn the_welds_extra_momentum_error_is_the_wheels_spin() {
     let half = multibody::config::DEFAULT_STEP_S / 2.0;
