@@ -28,11 +28,15 @@
 //! error per step is (dt²/2) ω×(ω×L) + O(dt³) (from L⁺ − L = IΔω + (I⁺ − I)ω⁺
 //! with I⁺ = e^{dt ω̃⁺} I e^{−dt ω̃⁺}), so after T the error is
 //! ΔL ≈ (dt/2) ∫₀ᵀ ω×(ω×L) dt: first order, with a constant set by the
-//! tumbling motion alone. For the welded pair (case b) the mass centre of
-//! link 1 is not the body's: the parallel-axis part of ω×Iω comes through
-//! the child's J̇ terms, and rapier linearizes those with Cₖ, which is not
-//! their derivative (∂(C(v)v)/∂v = 2C for a quadratic form): the step is a
-//! different first-order scheme, with another constant.
+//! tumbling motion alone. The welded pair (case b) gives the same numbers
+//! to 1e-9: the linearization is consistent for a rigid weld, and the
+//! step does not depend on which point is the root's. What differs is a
+//! spinning child. Its `shift02` Coriolis block (the offset of its joint
+//! from the parent's mass centre) is built with the child's own angular
+//! velocity, spin included, where the J̇ term it linearizes has the
+//! parent's. The first-order constant then grows with spin × offset, and
+//! merging moves the parent's mass centre away from the axle
+//! (docs/multibody-performance.md).
 
 use multibody::bodies::{Part, combine};
 use multibody::engine::Engine;
