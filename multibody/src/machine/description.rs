@@ -9,7 +9,7 @@ use rapier3d_f64::prelude::RigidBodyHandle;
 use vehicle::{Vehicle, WheelId};
 
 use crate::axes::tensor_to_engine;
-use crate::bodies::{Split, check_principal_frames, split};
+use crate::bodies::{Split, check_principal_frames, split, split_welded};
 use crate::config::{
     Config, EQUIVALENT_RADIAL_DAMPING_RATIO, EQUIVALENT_RADIAL_STIFFNESS_SCALE, Suspension, TireLaw,
 };
@@ -130,8 +130,26 @@ impl Description {
             &spec,
             [tires[0].radial_stiffness, tires[1].radial_stiffness],
         );
-        let split = split(vehicle, &spec, &layout)?;
-        check_principal_frames(&split)?;
+        // The free cut is checked whatever the suspension, so that a file
+        // is refused by both machines alike (a frame of 1e30 kg has no
+        // principal frame as cut for the free machine).
+        let free = split(vehicle, &spec, &layout)?;
+        check_principal_frames(&free)?;
+        // In the equivalence configuration the swingarm and the sliders are
+        // welded: one body each with their frames (issue 23; 0.7× the step).
+        // Only there: a locked free flight keeps its 7 links, whose wheels
+        // sit closer to their parents' mass centres, and rapier's
+        // linearization of a spinning child's J̇ term costs in proportion to
+        // that offset (`tests/conservation.rs`: dL/dt = τ to 4.5e-4 of |L| at
+        // 1 ms with 7 links, 1.49e-3 welded; `tests/composite_momentum.rs`,
+        // docs/multibody-performance.md).
+        let split = if config.equivalent {
+            let welded = split_welded(vehicle, &spec, &layout)?;
+            check_principal_frames(&welded)?;
+            welded
+        } else {
+            free
+        };
         let susp = suspensions(vehicle, &spec, &split, &layout);
         let ground = Ground::new(&config.road);
         let gravity = if config.gravity {
@@ -140,14 +158,16 @@ impl Description {
             Vector::ZERO
         };
         let (_, rig) = world(vehicle, &config, &split, &layout, &susp, gravity);
-        let mut inertias = vec![
-            (rig.main_frame, split.main_frame),
-            (rig.swingarm, split.swingarm),
-            (rig.rear_wheel, split.rear_wheel),
-            (rig.steering_head, split.steering_head),
-            (rig.sliders, split.sliders),
-            (rig.front_wheel, split.front_wheel),
-        ];
+        let mut inertias = vec![(rig.main_frame, split.main_frame)];
+        if let Some(h) = rig.swingarm {
+            inertias.push((h, split.swingarm));
+        }
+        inertias.push((rig.rear_wheel, split.rear_wheel));
+        inertias.push((rig.steering_head, split.steering_head));
+        if let Some(h) = rig.sliders {
+            inertias.push((h, split.sliders));
+        }
+        inertias.push((rig.front_wheel, split.front_wheel));
         if let (Some(h), Some(p)) = (rig.rider, split.rider) {
             inertias.push((h, p));
         }
