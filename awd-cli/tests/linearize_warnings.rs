@@ -22,7 +22,7 @@ const ROOMY_FRONT_INERTIA: &str = "inertia = { xx = 4.0, yy = 4.5, zz = 1.5 }";
 /// and the triangle inequality), whose warning names the body and the
 /// amounts. Bug caught: `linearize` of a machine whose inertia was raised
 /// saying so nowhere (the issue: no warning on stderr, none in the JSON),
-/// on the full machine and on the welded (equivalent) one, and a JSON whose
+/// on the full machine and on the equivalent one, and a JSON whose
 /// warnings differ from what stderr said.
 #[test]
 fn linearize_reports_the_raised_inertia_on_stderr_and_in_its_json() {

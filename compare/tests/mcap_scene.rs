@@ -34,8 +34,9 @@ fn manoeuvre() -> Manoeuvre {
     Manoeuvre::from_file(fixture("manoeuvres/lean_right_3s.toml")).unwrap()
 }
 
-/// The four kinds of model a case shows: thin and toroidal symbolic, the
-/// equivalent and the full multibody machine.
+/// The kinds of model a case shows: thin and toroidal symbolic, the
+/// equivalent and the full multibody machine, and the equivalent one with
+/// its locked parts welded (`Config::weld_locked_parts`).
 fn runs() -> Vec<(&'static str, RunResult)> {
     let (v, m) = (vehicle(), manoeuvre());
     let symbolic = |shape| {
@@ -59,6 +60,13 @@ fn runs() -> Vec<(&'static str, RunResult)> {
             multibody(multibody::Config::equivalent()),
         ),
         ("multibody", multibody(multibody::Config::default())),
+        (
+            "multibody_equivalent_welded",
+            multibody(multibody::Config {
+                weld_locked_parts: true,
+                ..multibody::Config::equivalent()
+            }),
+        ),
     ]
 }
 

@@ -7,7 +7,7 @@
 //! - Front frame (Mf, Gf, If about Gf in Σ4) = steering head (with the
 //!   stanchions and handlebar) + fork sliders + front wheel.
 //!
-//! In the equivalence configuration (suspension locked) the swingarm and
+//! With `Config::weld_locked_parts` (suspension locked) the swingarm and
 //! the fork sliders are welded to their frames, and the cut is coarser ([`split_welded`]): the main frame
 //! keeps the swingarm and the steering head the sliders, one rigid body
 //! each (issue 23), so that a remainder is only what the file's frame does
@@ -112,7 +112,7 @@ pub struct Split {
     /// Inertia added to the front frame to make its remainder physical [kg m²].
     pub front_excess: M3,
     /// The swingarm is inside `main_frame` and the sliders inside
-    /// `steering_head` (the equivalence configuration: [`split_welded`]); `swingarm` and
+    /// `steering_head` (`Config::weld_locked_parts`: [`split_welded`]); `swingarm` and
     /// `sliders` are then the file's parts, not bodies of their own.
     pub welded: bool,
 }

@@ -143,6 +143,17 @@ pub struct Config {
     /// step per step; off, the explicit step is sub-stepped to stability.
     #[serde(default)]
     pub implicit_slip: bool,
+    /// With the suspension locked, build the swingarm into the main frame
+    /// and the fork sliders into the steering head, one rapier body each with
+    /// the combined inertia (`bodies::split_welded`: 5 links, not 7; 0.80×
+    /// the equivalent machine's instructions per step). Off by default: in
+    /// rapier 0.36 the linearization of a spinning child's Coriolis term
+    /// grows with the axle's offset from its parent's mass centre, which the
+    /// weld moves away, so at one step the welded machine is less exact
+    /// (3.3× the momentum error, 1.6× the benchmark weave's step error;
+    /// docs/multibody-performance.md).
+    #[serde(default)]
+    pub weld_locked_parts: bool,
 }
 
 /// Default work budget: most engine steps per `dt_s` step [-] (a run
@@ -189,6 +200,7 @@ impl Default for Config {
             overturning_moment: true,
             max_substeps_per_step: DEFAULT_MAX_SUBSTEPS_PER_STEP,
             implicit_slip: false,
+            weld_locked_parts: false,
         }
     }
 }

@@ -127,7 +127,7 @@ fn rel(point: V3, centre: V3) -> Vector {
 }
 
 /// Build the machine in its static configuration; with `split.welded`
-/// (the equivalence configuration) without swingarm and slider links, else
+/// (`Config::weld_locked_parts`) without swingarm and slider links, else
 /// with `locked` the pivot and the fork fixed joints at the static sag.
 /// `ratio` is the rear flywheel's gear ratio [-].
 pub fn build(

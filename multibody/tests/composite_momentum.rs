@@ -1,6 +1,6 @@
 //! Why a composite rapier body keeps dL/dt = τ worse than the same parts
-//! welded by a fixed multibody joint (issue 23, the weld of the equivalence
-//! configuration): one free, torque-free body with an asymmetric inertia
+//! welded by a fixed multibody joint (issue 23, the weld of
+//! `Config::weld_locked_parts`): one free, torque-free body with an asymmetric inertia
 //! (rotated principal frame), gravity off, built
 //!
 //! - (a) `composite`: one link with the parts' combined mass properties

@@ -111,15 +111,16 @@ fn free_fall_conserves_energy_with_joints_moving() {
 }
 
 /// |ΔL − τt| [N m s] and |L0| [N m s] of the momentum check above at step
-/// `dt` [s], rolling at `speed` [m/s], with the equivalence configuration's
-/// weld (5 links: swingarm and sliders merged into their frames) or without.
+/// `dt` [s], rolling at `speed` [m/s], with the locked parts welded
+/// (`Config::weld_locked_parts`, 5 links: swingarm and sliders merged into
+/// their frames) or without.
 fn momentum_error(welded: bool, speed: f64, dt: f64) -> (f64, f64) {
     let torque = [2.0, -1.5, 1.0];
     let duration = 2.0;
     let config = Config {
         dt_s: dt,
         suspension: Suspension::Locked,
-        equivalent: welded,
+        weld_locked_parts: welded,
         ..Config::free_flight()
     };
     let mut m = common::machine(&config);

@@ -323,15 +323,36 @@ fn weld(bodies: &[&Body]) -> Body {
     }
 }
 
-/// Reference: the bodies of the rigid union, counted. In the equivalence
-/// configuration the swingarm and the sliders are no links of their own
-/// (issue 23: two links fewer per step), and every engine body still
-/// carries its part. Bug caught: welded parts left as links (the same count
-/// as the free machine).
+/// Reference: the bodies of the rigid union, counted. With the locked parts
+/// welded (`Config::weld_locked_parts`) the swingarm and the sliders are no
+/// links of their own (issue 23: two links fewer per step), and every
+/// engine body still carries its part. Bug caught: welded parts left as
+/// links (the same count as the free machine), or a weld asked of a free
+/// suspension taken silently.
 #[test]
-fn the_equivalent_machine_has_two_bodies_fewer() {
+fn the_welded_machine_has_two_bodies_fewer() {
     let free = common::machine(&multibody::Config::default());
-    let locked = common::machine(&multibody::Config::equivalent());
+    let locked = common::machine(&multibody::Config {
+        weld_locked_parts: true,
+        ..multibody::Config::equivalent()
+    });
+    let unwelded = common::machine(&multibody::Config::equivalent());
+    assert_eq!(
+        unwelded.engine_mass_errors().len(),
+        free.engine_mass_errors().len(),
+        "the equivalent machine keeps its 7 links unless asked"
+    );
+    let refused = multibody::Machine::new(
+        &common::vehicle(),
+        &multibody::Config {
+            weld_locked_parts: true,
+            ..multibody::Config::default()
+        },
+    );
+    assert!(
+        matches!(&refused, Err(multibody::BuildError::Config { field, .. }) if field == "weld_locked_parts"),
+        "a weld of a free suspension is refused by name"
+    );
     let (nf, nl) = (
         free.engine_mass_errors().len(),
         locked.engine_mass_errors().len(),

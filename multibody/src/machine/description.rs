@@ -135,15 +135,20 @@ impl Description {
         // principal frame as cut for the free machine).
         let free = split(vehicle, &spec, &layout)?;
         check_principal_frames(&free)?;
-        // In the equivalence configuration the swingarm and the sliders are
-        // welded: one body each with their frames (issue 23; 0.7× the step).
-        // Only there: a locked free flight keeps its 7 links, whose wheels
-        // sit closer to their parents' mass centres, and rapier's
-        // linearization of a spinning child's J̇ term costs in proportion to
-        // that offset (`tests/conservation.rs`: dL/dt = τ to 4.5e-4 of |L| at
-        // 1 ms with 7 links, 1.49e-3 welded; `tests/composite_momentum.rs`,
-        // docs/multibody-performance.md).
-        let split = if config.equivalent {
+        // Welded on request only (`Config::weld_locked_parts`): rapier's
+        // linearization of a spinning child's Coriolis term costs in
+        // proportion to the axle's offset from its parent's mass centre,
+        // which the weld moves away (`tests/conservation.rs`: dL/dt = τ to
+        // 4.5e-4 of |L| at 1 ms with 7 links, 1.49e-3 welded;
+        // `tests/composite_momentum.rs`, docs/multibody-performance.md).
+        let split = if config.weld_locked_parts {
+            if config.suspension != Suspension::Locked {
+                return Err(config_error(
+                    "weld_locked_parts",
+                    1.0,
+                    "needs the suspension locked: a free swingarm or fork cannot be welded",
+                ));
+            }
             let welded = split_welded(vehicle, &spec, &layout)?;
             check_principal_frames(&welded)?;
             welded

@@ -23,7 +23,7 @@ impl Machine {
     /// The bodies with the handle of the rapier body that carries each and
     /// the part's mass centre in that body's axes, in [`Body::ALL`] order
     /// (the rider only when a body of its own; the swingarm and sliders
-    /// welded into their frames in the equivalence configuration are shown
+    /// welded into their frames (`Config::weld_locked_parts`) are shown
     /// where the weld holds them; the flywheel, inside the main frame, not
     /// shown).
     fn shown_bodies(&self) -> Vec<(Body, RigidBodyHandle, Vector)> {
