@@ -9,6 +9,7 @@
 //!     [--kd K]            # a roll-rate damper added to the rider [N m s/rad]
 //!     [--roll-target DEG] # a roll PID (--rkp, --rki, --rkd) instead of the yaw-rate loop
 //!     [--rigid] [--norelax]
+//!     [--cascade [--ckp K --cki K --ckd K --okp K --oki K]]  # the cascaded rider
 //! cargo run -p compare --example roll_sweep_probe -- --sweep   # the suite's roll sweep
 //! cargo run -p compare --example roll_sweep_probe -- --trims   # pitch solves and trims, 5°-45°
 //! ```
@@ -127,6 +128,16 @@ fn main() -> Result<()> {
         };
         y.kp = arg("--kp", &y.kp.to_string()).parse()?;
         y.ki = arg("--ki", &y.ki.to_string()).parse()?;
+    }
+    if args.iter().any(|a| a == "--cascade") {
+        let y = m.rider.yaw_rate.take().expect("steady turn has a yaw-rate loop");
+        let mut c = compare::scenario::cascade::CascadeLoop::designed(y.target);
+        c.roll.kp = arg("--ckp", &c.roll.kp.to_string()).parse()?;
+        c.roll.ki = arg("--cki", &c.roll.ki.to_string()).parse()?;
+        c.roll.kd = arg("--ckd", &c.roll.kd.to_string()).parse()?;
+        c.yaw_rate.kp = arg("--okp", &c.yaw_rate.kp.to_string()).parse()?;
+        c.yaw_rate.ki = arg("--oki", &c.yaw_rate.ki.to_string()).parse()?;
+        m.rider.cascade = Some(c);
     }
     let kd: f64 = arg("--kd", "0").parse()?;
     if kd != 0.0 {

@@ -81,9 +81,18 @@ pub fn jacobian(
     state: &State,
     inputs: &Inputs,
 ) -> SMatrix<f64, N_REDUCED, N_REDUCED> {
+    let z0 = reduced_state(state);
+    let zd: [DualSVec64<N_REDUCED>; N_REDUCED] =
+        std::array::from_fn(|i| DualSVec64::from_re(z0[i]).derivative(i));
+    let f = reduced(model, &zd, inputs);
+    SMatrix::from_fn(|i, j| f[i].eps.0.map_or(0.0, |e| e[j]))
+}
+
+/// The reduced state z of `state` (ψ taken as zero): Σ1 velocities of A.
+fn reduced_state(state: &State) -> [f64; N_REDUCED] {
     let (q, qd) = (&state.q, &state.qd);
     let (s, c) = q[PSI].sin_cos();
-    let z0 = [
+    [
         q[PHI],
         q[DELTA],
         c * qd[X] + s * qd[Y],
@@ -93,11 +102,29 @@ pub fn jacobian(
         qd[DELTA],
         qd[THETA_R],
         qd[THETA_F],
-    ];
-    let zd: [DualSVec64<N_REDUCED>; N_REDUCED] =
-        std::array::from_fn(|i| DualSVec64::from_re(z0[i]).derivative(i));
-    let f = reduced(model, &zd, inputs);
-    SMatrix::from_fn(|i, j| f[i].eps.0.map_or(0.0, |e| e[j]))
+    ]
+}
+
+/// The input Jacobian ∂ż/∂(τwr, τwf, τ) at a state and inputs, one column
+/// per input [unit of ż per N m]. The three torques enter the equations of
+/// motion only as generalized forces (eq. 24's Q on θr, θf, δ; the mass
+/// matrix and the tire forces do not depend on them), so ż is affine in
+/// them and the difference over a unit torque is the derivative, exact up to
+/// round-off.
+pub fn input_jacobian(model: &Model, state: &State, inputs: &Inputs) -> SMatrix<f64, N_REDUCED, 3> {
+    let z0 = reduced_state(state);
+    let f0 = reduced(model, &z0, inputs);
+    let bumped = |k: usize| {
+        let mut u = *inputs;
+        match k {
+            0 => u.tau_rear += 1.0,
+            1 => u.tau_front += 1.0,
+            _ => u.tau_steer += 1.0,
+        }
+        reduced(model, &z0, &u)
+    };
+    let cols = [bumped(0), bumped(1), bumped(2)];
+    SMatrix::from_fn(|i, j| cols[j][i] - f0[i])
 }
 
 /// Linearize about a given steady state and inputs; the eigen decomposition

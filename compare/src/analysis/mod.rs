@@ -4,6 +4,7 @@
 //! May use `scenario`, `observation`, `plant`, `run`, `parallel`, `text_table`; never `suite` or `report`.
 
 pub mod awd;
+pub mod closed_loop;
 pub mod comparison;
 pub mod family_modes;
 pub mod metrics;

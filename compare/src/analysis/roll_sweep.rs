@@ -6,15 +6,21 @@
 //!
 //! The symbolic rows are exact trims, the full machine's the steady state of
 //! the closed-loop steady-turn manoeuvre at that yaw rate, as in the family
-//! table ([`crate::analysis::steady_family`]).
+//! table ([`crate::analysis::steady_family`]), held by the cascaded rider
+//! ([`crate::scenario::cascade`]): the paper's yaw-rate PI does not hold
+//! the turns above 25°, which each point records as the least stable
+//! closed-loop pole of both riders on the linearized toroidal model
+//! ([`crate::analysis::closed_loop`]).
 
 use serde::{Deserialize, Serialize};
 use symbolic::Options;
 use vehicle::Vehicle;
 
+use crate::analysis::closed_loop::{SlowestPole, slowest_poles};
 use crate::analysis::steady_family::{FamilyRow, multibody_run, operating_point, symbolic_row};
 use crate::analysis::sweep_diagnosis::{LossDiagnosis, diagnose, trim_friction_use};
 use crate::catalogue::{Engine, ModelId};
+use crate::scenario::cascade::CascadeLoop;
 use crate::scenario::manoeuvre::Manoeuvre;
 use crate::scenario::profile::Profile;
 
@@ -51,6 +57,14 @@ pub struct SweepPoint {
     /// ([`crate::analysis::sweep_diagnosis`]); `None` when it is `ok`.
     #[serde(default)]
     pub diagnosis: Option<LossDiagnosis>,
+    /// The least stable closed-loop pole of the paper's rider (speed and
+    /// yaw-rate PI) on the linearized toroidal model at this turn; `None`
+    /// when it did not trim.
+    #[serde(default)]
+    pub paper_rider_pole: Option<SlowestPole>,
+    /// The same for the cascaded rider that holds the full machine's turn.
+    #[serde(default)]
+    pub cascaded_rider_pole: Option<SlowestPole>,
 }
 
 impl SweepPoint {
@@ -83,6 +97,17 @@ pub fn turn_at(steady_turn: &Manoeuvre, yaw_rate: f64) -> Manoeuvre {
     m
 }
 
+/// [`turn_at`] held by the cascaded rider with the designed gains
+/// ([`CascadeLoop::designed`]) instead of the paper's yaw-rate PI: the same
+/// yaw-rate ramp, the same speed loop.
+pub fn cascaded_turn_at(steady_turn: &Manoeuvre, yaw_rate: f64) -> Manoeuvre {
+    let mut m = turn_at(steady_turn, yaw_rate);
+    if let Some(y) = m.rider.yaw_rate.take() {
+        m.rider.cascade = Some(CascadeLoop::designed(y.target));
+    }
+    m
+}
+
 /// The sweep for `vehicle` at the speed of the closed-loop steady-turn
 /// manoeuvre `steady_turn`; `thin` are the suite's options of the paper's
 /// model. Points in [`SWEEP_LEANS_DEG`] order, every (lean, model) pair
@@ -107,7 +132,7 @@ pub fn roll_sweep(
                 Engine::Symbolic(o) => (symbolic_row(vehicle, member, o, (speed, yaw_rate)), None),
                 Engine::Multibody(c) => {
                     let (row, run) =
-                        multibody_run(vehicle, member, &c, &turn_at(steady_turn, yaw_rate));
+                        multibody_run(vehicle, member, &c, &cascaded_turn_at(steady_turn, yaw_rate));
                     let failed = row.status != crate::run::STATUS_OK;
                     let diagnosis = run
                         .filter(|_| failed)
@@ -117,11 +142,24 @@ pub fn roll_sweep(
             }
         })
         .collect();
+    let poles = |m: &Manoeuvre| -> Vec<Option<SlowestPole>> {
+        let Some(o) = ModelId::SymbolicToroidal.symbolic_options(thin) else {
+            return vec![None; SWEEP_LEANS_DEG.len()];
+        };
+        let model = symbolic::Model::new(vehicle, o);
+        slowest_poles(&model, &m.rider, speed, &SWEEP_LEANS_DEG, m.control_period_s())
+            .into_iter()
+            .map(Result::ok)
+            .collect()
+    };
+    let paper = poles(steady_turn);
+    let cascaded = poles(&cascaded_turn_at(steady_turn, 0.0));
     let mut rows = rows.into_iter();
     Some(
         SWEEP_LEANS_DEG
             .iter()
-            .map(|&lean_deg| {
+            .enumerate()
+            .map(|(i, &lean_deg)| {
                 let (rows, diagnoses): (Vec<_>, Vec<_>) =
                     rows.by_ref().take(SWEEP_MODELS.len()).unzip();
                 SweepPoint {
@@ -130,6 +168,8 @@ pub fn roll_sweep(
                     yaw_rate_radps: yaw(lean_deg),
                     rows,
                     diagnosis: diagnoses.into_iter().flatten().next(),
+                    paper_rider_pole: paper[i],
+                    cascaded_rider_pole: cascaded[i],
                 }
             })
             .collect(),
@@ -190,6 +230,8 @@ mod tests {
                 row(ModelId::Multibody, 0.11, crate::run::STATUS_OK),
             ],
             diagnosis: None,
+            paper_rider_pole: None,
+            cascaded_rider_pole: None,
         };
         let roll = |r: &FamilyRow| r.roll_rad.map(|s| s.mean);
         assert_eq!(p.error(ModelId::Symbolic, roll), Some(0.08 - 0.11));

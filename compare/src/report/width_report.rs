@@ -137,6 +137,44 @@ fn losses(points: &[SweepPoint], o: &mut String) {
     }
 }
 
+/// The two riders' least stable closed-loop poles on the linearized toroidal
+/// model, lean by lean: why the full machine's turns are held by the
+/// cascaded rider and not by the paper's.
+fn rider_poles(points: &[SweepPoint], o: &mut String) {
+    if points.iter().all(|p| p.paper_rider_pole.is_none()) {
+        return;
+    }
+    let lost: Vec<f64> = points
+        .iter()
+        .filter(|p| p.paper_rider_pole.is_some_and(|q| q.re > 0.0))
+        .map(|p| p.lean_deg)
+        .collect();
+    let _ = writeln!(
+        o,
+        "
+The full machine's turns are held by the cascaded rider \
+         (`compare::scenario::cascade`, docs/cascaded-rider.md): the paper's yaw-rate PI \
+         (P2 = 50, I2 = 150) makes an unstable closed loop at {} of lean (least stable \
+         pole of the rider on the linearized toroidal model, `compare::analysis::closed_loop`, \
+         λ = ln μ / dt at the 100 Hz control rate), a closed-loop loss, not a loss of grip:\n",
+        lost.first().map_or("no lean of the sweep".to_string(), |l| format!("{l}° and above"))
+    );
+    let _ = writeln!(o, "| lean [deg] | paper's rider λ [1/s] | cascaded rider λ [1/s] |");
+    let _ = writeln!(o, "|---:|---:|---:|");
+    let cell = |q: Option<crate::analysis::closed_loop::SlowestPole>| {
+        q.map_or("—".to_string(), |q| format!("{:+.4} ± {:.3}i", q.re, q.im))
+    };
+    for p in points {
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} |",
+            p.lean_deg,
+            cell(p.paper_rider_pole),
+            cell(p.cascaded_rider_pole)
+        );
+    }
+}
+
 /// The section, empty when the suite has neither the comparisons nor the sweep.
 pub fn width_markdown(s: &SuiteSummary) -> String {
     let mut o = String::new();
@@ -163,12 +201,14 @@ pub fn width_markdown(s: &SuiteSummary) -> String {
         let _ = writeln!(
             o,
             "\n### Roll sweep: {} m/s, point-mass lean 5°–45°\n\nSymbolic rows are \
-             trims, the full machine's the steady state of the closed-loop turn (mean \
-             of the last 20 s of 60 s); Δ is the model minus the full machine.\n",
+             trims, the full machine's the steady state of the closed-loop turn under \
+             the cascaded rider (mean of the last 20 s of 60 s); Δ is the model minus \
+             the full machine.\n",
             p.speed_mps
         );
         sweep_table(&s.roll_sweep, &mut o);
         losses(&s.roll_sweep, &mut o);
+        rider_poles(&s.roll_sweep, &mut o);
         let _ = writeln!(o, "\n![roll sweep]({FIGURES_DIR}/{ROLL_SWEEP_FIGURE}.svg)");
     }
     o

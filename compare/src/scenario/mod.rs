@@ -4,11 +4,13 @@
 //! enums and `multibody::road`; nothing else of the crate.
 
 pub mod budget;
+pub mod cascade;
 pub mod check;
 pub mod distribution;
 pub mod drive_control;
 pub mod expected;
 pub mod manoeuvre;
+pub mod pid;
 pub mod profile;
 pub mod ranges;
 pub mod rider;

@@ -71,6 +71,14 @@ pub const GAIN: Range = Range::new(
     "N m per error unit",
     "typo guard, far beyond any rider",
 );
+/// Gains of the cascaded rider's outer loop, yaw-rate error to roll-target
+/// trim (either sign, as the loop's sign is its own).
+pub const ROLL_TRIM_GAIN: Range = Range::new(
+    -100.0,
+    100.0,
+    "rad per rad/s (kp), rad per rad (ki)",
+    "typo guard: 0.01 rad/s of error moves the target by a radian",
+);
 
 /// Slip targets of traction control and lock prevention (magnitudes):
 /// beyond 1 a driven wheel spins at twice the road speed, a braked one
@@ -120,7 +128,9 @@ pub fn manoeuvre_ranges() -> Vec<(&'static str, Range)> {
         ("… times (t_s, t0_s, t1_s, width_s)", PROFILE_TIME_S),
         ("… frequency_hz", FREQUENCY_HZ),
         ("… phase_rad", PHASE_RAD),
+        ("rider.cascade.target values", YAW_RATE),
         ("rider.*.{kp,ki,kd}", GAIN),
+        ("rider.cascade.yaw_rate.{kp,ki}", ROLL_TRIM_GAIN),
         ("rider.traction.*slip_target", SLIP_TARGET),
         ("rider.traction.{kp,ki}", SLIP_GAIN),
         ("rider.traction.min_speed_mps", MIN_SLIP_SPEED),

@@ -7,7 +7,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::observation::Observation;
+use crate::scenario::cascade::{Cascade, CascadeLoop};
 use crate::scenario::distribution::DistributionSpec;
+pub use crate::scenario::pid::{Pi, Pid};
 use crate::scenario::profile::Profile;
 use crate::scenario::traction::TractionSpec;
 
@@ -38,6 +40,10 @@ pub struct RiderSpec {
     /// Roll → steering torque (PID; not in the paper).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub roll: Option<RollLoop>,
+    /// Yaw rate → roll target → steering torque (the cascaded rider; not in
+    /// the paper; [`crate::scenario::cascade`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cascade: Option<CascadeLoop>,
     /// How the total drive torque is split (absent: the fixed ξ).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub distribution: Option<DistributionSpec>,
@@ -123,62 +129,6 @@ fn default_yaw_rate_ki() -> f64 {
     PAPER_YAW_RATE_KI
 }
 
-/// A discrete PI controller: u_k = kp e_k + ki I_k, I_{k+1} = I_k + e_k dt
-/// (forward Euler, so the output at a tick uses the errors before it).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Pi {
-    /// Proportional gain [output unit per error unit].
-    pub kp: f64,
-    /// Integral gain [output unit per (error unit × s)].
-    pub ki: f64,
-    /// Integral of the error so far [error unit × s].
-    pub integral: f64,
-}
-
-impl Pi {
-    /// A PI with the given gains and a zero integral.
-    pub fn new(kp: f64, ki: f64) -> Self {
-        Self {
-            kp,
-            ki,
-            integral: 0.0,
-        }
-    }
-
-    /// Output for error `error` at this tick, then integrate it over `dt` [s].
-    pub fn update(&mut self, error: f64, dt: f64) -> f64 {
-        let out = self.kp * error + self.ki * self.integral;
-        self.integral += error * dt;
-        out
-    }
-}
-
-/// A discrete PID controller: a [`Pi`] plus kd times the error rate, which
-/// the caller supplies (from measured rates, not by differencing noise).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Pid {
-    /// The proportional and integral part.
-    pub pi: Pi,
-    /// Derivative gain [output unit per (error unit / s)].
-    pub kd: f64,
-}
-
-impl Pid {
-    /// A PID with the given gains and a zero integral.
-    pub fn new(kp: f64, ki: f64, kd: f64) -> Self {
-        Self {
-            pi: Pi::new(kp, ki),
-            kd,
-        }
-    }
-
-    /// Output for `error` and its rate `error_rate` [error unit/s], then
-    /// integrate the error over `dt` [s].
-    pub fn update(&mut self, error: f64, error_rate: f64, dt: f64) -> f64 {
-        self.pi.update(error, dt) + self.kd * error_rate
-    }
-}
-
 /// What the rider applies at one tick.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct RiderCommand {
@@ -198,6 +148,8 @@ pub struct Rider {
     pub yaw_rate: Option<(YawRateLoop, Pi)>,
     /// Roll loop spec and its PID state.
     pub roll: Option<(RollLoop, Pid)>,
+    /// The cascaded yaw-rate loop and its state.
+    pub cascade: Option<Cascade>,
 }
 
 impl Rider {
@@ -216,6 +168,7 @@ impl Rider {
                 let pid = Pid::new(r.kp, r.ki, r.kd);
                 (r, pid)
             }),
+            cascade: spec.cascade.as_ref().map(Cascade::new),
         }
     }
 
@@ -258,45 +211,9 @@ impl Rider {
             let e = target - obs.roll;
             cmd.steer_torque_nm += pid.update(e, target_rate - obs.roll_rate, dt);
         }
+        if let Some(c) = &mut self.cascade {
+            cmd.steer_torque_nm += c.steer_torque(t, obs, dt);
+        }
         cmd
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn integral_is_exact_for_constant_error() {
-        // Powers of two: every partial sum is exact in binary floating point.
-        let (e, dt, n) = (0.25, 1.0 / 1024.0, 4096);
-        let mut pi = Pi::new(3.0, 5.0);
-        for k in 0..n {
-            let out = pi.update(e, dt);
-            assert_eq!(out, 3.0 * e + 5.0 * e * dt * k as f64);
-        }
-        assert_eq!(pi.integral, e * dt * n as f64);
-        assert_eq!(pi.integral, 1.0);
-    }
-
-    #[test]
-    fn pi_drives_first_order_plant_to_target_without_steady_error() {
-        // Plant x' = -a x + b u (forward Euler at the control period), target r.
-        let (a, b, r, dt) = (1.0, 0.5, 3.0, 1.0e-3);
-        let mut pi = Pi::new(PAPER_SPEED_KP, 10.0);
-        let mut x = 0.0;
-        for _ in 0..40_000 {
-            let u = pi.update(r - x, dt);
-            x += dt * (-a * x + b * u);
-        }
-        assert!((r - x).abs() < 1e-9, "steady error {}", r - x);
-        // The integral holds the whole steady input: u = a r / b.
-        assert!((pi.ki * pi.integral - a * r / b).abs() < 1e-6);
-    }
-
-    #[test]
-    fn pid_adds_derivative_term() {
-        let mut pid = Pid::new(1.0, 0.0, 2.0);
-        assert_eq!(pid.update(0.5, -0.25, 0.01), 0.0);
     }
 }
