@@ -506,3 +506,66 @@ fn gain_rules() {
     .unwrap();
     assert_eq!(m.rider.yaw_rate.unwrap().sign, 1.0);
 }
+
+/// Reference: the `[rider.cascade]` documentation (compare::scenario::cascade)
+/// and docs/input-ranges.md. Bug caught: the designed gains not the defaults,
+/// a cascade beside another steering loop accepted (two loops would fight
+/// over the bar), an out-of-range or non-finite gain or sign accepted, or an
+/// unknown key (a typo such as `roll.kpp`) silently ignored.
+#[test]
+fn cascade_defaults_and_rules() {
+    use compare::scenario::cascade::{
+        CASCADE_ROLL_KD, CASCADE_ROLL_KI, CASCADE_ROLL_KP, CASCADE_YAW_RATE_KI,
+        CASCADE_YAW_RATE_KP, DEFAULT_CASCADE_SIGN,
+    };
+    let target = "[rider.cascade]\ntarget = { kind = \"constant\", value = 0.3 }\n";
+    let m = parse(&with(target)).unwrap();
+    let c = m.rider.cascade.unwrap();
+    assert_eq!(
+        (c.roll.kp, c.roll.ki, c.roll.kd, c.yaw_rate.kp, c.yaw_rate.ki, c.sign),
+        (
+            CASCADE_ROLL_KP,
+            CASCADE_ROLL_KI,
+            CASCADE_ROLL_KD,
+            CASCADE_YAW_RATE_KP,
+            CASCADE_YAW_RATE_KI,
+            DEFAULT_CASCADE_SIGN
+        )
+    );
+    let partial = parse(&with(&format!("{target}roll = {{ kd = 3.0 }}\n"))).unwrap();
+    let c = partial.rider.cascade.unwrap();
+    assert_eq!((c.roll.kp, c.roll.kd), (CASCADE_ROLL_KP, 3.0));
+    let msg = invalid(
+        &with(&format!(
+            "{target}[rider.yaw_rate]\ntarget = {{ kind = \"constant\", value = 0.3 }}\n"
+        )),
+        "rider.cascade.target",
+        "0.3",
+    );
+    assert!(msg.contains("remove rider.yaw_rate"), "{msg}");
+    invalid(
+        &with(&format!("{target}roll = {{ kp = nan }}\n")),
+        "rider.cascade.roll.kp",
+        "NaN",
+    );
+    invalid(
+        &with(&format!("{target}yaw_rate = {{ ki = 1000.0 }}\n")),
+        "rider.cascade.yaw_rate.ki",
+        "1000",
+    );
+    invalid(
+        &with(&format!("{target}sign = 0.5\n")),
+        "rider.cascade.sign",
+        "0.5",
+    );
+    invalid(
+        &with("[rider.cascade]\ntarget = { kind = \"constant\", value = 20.0 }\n"),
+        "rider.cascade.target.value",
+        "20",
+    );
+    parse_failure(
+        &with(&format!("{target}roll = {{ kpp = 1.0 }}\n")),
+        "rider.cascade.roll.kpp",
+        "unknown field `kpp`",
+    );
+}

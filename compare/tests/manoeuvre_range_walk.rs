@@ -106,6 +106,25 @@ ki = -10.0
 kd = -4.0
 "#;
 
+/// The cascaded rider (`[rider.cascade]`) with the speed loop.
+const CASCADE: &str = r#"
+name = "walk_cascade"
+description = "speed loop and the cascaded yaw-rate loop"
+duration_s = 0.2
+output_rate_hz = 100.0
+control_rate_hz = 100.0
+[initial]
+speed_mps = 15.0
+[rider.speed]
+target = { kind = "constant", value = 15.0 }
+kp = 2.0
+ki = 210.0
+[rider.cascade]
+target = { kind = "constant", value = 0.075 }
+roll = { kp = 100.0, ki = 0.0, kd = 0.0 }
+yaw_rate = { kp = 0.0, ki = 1.0 }
+"#;
+
 /// Traction control with lock prevention on μ = 0.3 under full drive.
 const TRACTION: &str = r#"
 name = "walk_traction"
@@ -303,6 +322,27 @@ fn walks() -> Vec<(&'static str, &'static str, &'static str, Couple)> {
         ("rider.*.{kp,ki,kd}", ROLL, "rider.roll.kp", alone),
         ("rider.*.{kp,ki,kd}", ROLL, "rider.roll.ki", alone),
         ("rider.*.{kp,ki,kd}", ROLL, "rider.roll.kd", alone),
+        (
+            "rider.cascade.target values",
+            CASCADE,
+            "rider.cascade.target.value",
+            alone,
+        ),
+        ("rider.*.{kp,ki,kd}", CASCADE, "rider.cascade.roll.kp", alone),
+        ("rider.*.{kp,ki,kd}", CASCADE, "rider.cascade.roll.ki", alone),
+        ("rider.*.{kp,ki,kd}", CASCADE, "rider.cascade.roll.kd", alone),
+        (
+            "rider.cascade.yaw_rate.{kp,ki}",
+            CASCADE,
+            "rider.cascade.yaw_rate.kp",
+            alone,
+        ),
+        (
+            "rider.cascade.yaw_rate.{kp,ki}",
+            CASCADE,
+            "rider.cascade.yaw_rate.ki",
+            alone,
+        ),
         (
             "rider.*.{kp,ki,kd}",
             EQUALISING,
