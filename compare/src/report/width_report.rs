@@ -154,10 +154,11 @@ fn rider_poles(points: &[SweepPoint], o: &mut String) {
         "
 The full machine's turns are held by the cascaded rider \
          (`compare::scenario::cascade`, docs/cascaded-rider.md): the paper's yaw-rate PI \
-         (P2 = 50, I2 = 150) makes an unstable closed loop at {} of lean (least stable \
+         (P2 = 50, I2 = 150) makes an unstable closed loop {} (least stable \
          pole of the rider on the linearized toroidal model, `compare::analysis::closed_loop`, \
-         λ = ln μ / dt at the 100 Hz control rate), a closed-loop loss, not a loss of grip:\n",
-        lost.first().map_or("no lean of the sweep".to_string(), |l| format!("{l}° and above"))
+         λ = ln μ / dt at the control rate): an instability of the loop itself, in a model \
+         with no grip limit, not a loss of grip:\n",
+        lost.first().map_or("at no lean of the sweep".to_string(), |l| format!("from {l}° of lean up"))
     );
     let _ = writeln!(o, "| lean [deg] | paper's rider λ [1/s] | cascaded rider λ [1/s] |");
     let _ = writeln!(o, "|---:|---:|---:|");
@@ -215,7 +216,7 @@ pub fn width_markdown(s: &SuiteSummary) -> String {
 }
 
 /// The roll sweep as a figure: each model's roll against the lean, and the
-/// roll error of each symbolic model against the full machine.
+/// roll and steer errors of each symbolic model against the full machine.
 pub fn roll_sweep_figure(points: &[SweepPoint]) -> Figure {
     let series = |f: &dyn Fn(&SweepPoint, ModelId) -> Option<f64>, models: &[ModelId]| {
         models
@@ -235,10 +236,12 @@ pub fn roll_sweep_figure(points: &[SweepPoint]) -> Figure {
     };
     let roll_of = |p: &SweepPoint, m: ModelId| p.ok_row(m).and_then(roll);
     let error_of = |p: &SweepPoint, m: ModelId| p.error(m, roll);
+    let steer_error_of = |p: &SweepPoint, m: ModelId| p.error(m, steer);
+    let candidates = &SWEEP_MODELS[..SWEEP_MODELS.len() - 1];
     Figure::grid(
         "Roll sweep: the width stand-in against the full machine",
         1,
-        2,
+        3,
         vec![
             Panel {
                 title: "steady-turn roll".to_string(),
@@ -251,9 +254,57 @@ pub fn roll_sweep_figure(points: &[SweepPoint]) -> Figure {
                 title: format!("roll error against {MULTIBODY}"),
                 x_label: "point-mass lean [deg]".to_string(),
                 y_label: "Δroll [deg]".to_string(),
-                series: series(&error_of, &SWEEP_MODELS[..SWEEP_MODELS.len() - 1]),
+                series: series(&error_of, candidates),
+                ..Panel::default()
+            },
+            Panel {
+                title: format!("steer error against {MULTIBODY}"),
+                x_label: "point-mass lean [deg]".to_string(),
+                y_label: "Δsteer [deg]".to_string(),
+                series: series(&steer_error_of, candidates),
                 ..Panel::default()
             },
         ],
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::closed_loop::SlowestPole;
+
+    fn point(lean_deg: f64, paper_re: f64) -> SweepPoint {
+        let pole = |re| {
+            Some(SlowestPole {
+                lean_deg,
+                re,
+                im: 9.1,
+            })
+        };
+        SweepPoint {
+            lean_deg,
+            speed_mps: 15.0,
+            yaw_rate_radps: 0.1,
+            rows: Vec::new(),
+            diagnosis: None,
+            paper_rider_pole: pole(paper_re),
+            cascaded_rider_pole: pole(-0.0127),
+        }
+    }
+
+    /// Reference: the definition, a pole with a positive real part is a turn
+    /// the rider cannot hold. Bug caught: the report naming the first lean of
+    /// the sweep (or a stable one) as the paper's rider's limit, or dropping
+    /// the sign of the real part.
+    #[test]
+    fn the_papers_limit_is_the_first_lean_with_an_unstable_pole() {
+        let pts = [point(15.0, -0.016), point(20.0, 0.1016), point(25.0, 0.696)];
+        let mut o = String::new();
+        rider_poles(&pts, &mut o);
+        assert!(o.contains("unstable closed loop from 20° of lean up"), "{o}");
+        assert!(o.contains("| 20 | +0.1016 ± 9.100i | -0.0127 ± 9.100i |"), "{o}");
+        let mut none = String::new();
+        rider_poles(&[point(15.0, -0.016)], &mut none);
+        assert!(none.contains("unstable closed loop at no lean of the sweep"), "{none}");
+    }
 }
