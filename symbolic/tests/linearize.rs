@@ -196,3 +196,40 @@ fn weave_eigenvalue_matches_a_nonlinear_run() {
         w.re
     );
 }
+
+/// Reference: eq. (24)'s generalized forces of the three torques, unit
+/// vectors on δ (τ) and minus unit vectors on θr, θf (τwr, τwf, which act
+/// on the wheel against the frame), and the mass matrix M(q) of the
+/// energies: a unit torque changes the accelerations by M⁻¹ Q and nothing
+/// else (the torques move no tire force at a fixed state). So M times each
+/// column's acceleration part must be that Q, and the two position rows
+/// zero. Bug caught: the input Jacobian's columns swapped or of the wrong
+/// sign, a column taken at the wrong state, or the drive split applied twice.
+#[test]
+fn input_jacobian_is_the_mass_matrix_inverse_of_the_torques_generalized_forces() {
+    use symbolic::coords::{DELTA, THETA_F, THETA_R};
+    let m = model(Options::default());
+    let t = solve(
+        &m,
+        &TrimTarget {
+            speed: 12.0,
+            yaw_rate: 0.1,
+            front_split: 0.3,
+        },
+    )
+    .unwrap();
+    let b = symbolic::linearize::input_jacobian(&m, &t.state, &t.inputs);
+    let ev = symbolic::dynamics::evaluate(&m, &t.state.q, &t.state.qd);
+    for (col, (dof, sign)) in [(THETA_R, -1.0), (THETA_F, -1.0), (DELTA, 1.0)]
+        .into_iter()
+        .enumerate()
+    {
+        assert_eq!((b[(0, col)], b[(1, col)]), (0.0, 0.0));
+        let qdd: Vec<f64> = (2..9).map(|i| b[(i, col)]).collect();
+        for (i, row) in ev.mass.iter().enumerate() {
+            let q: f64 = row.iter().zip(&qdd).map(|(a, x)| a * x).sum();
+            let want = if i == dof { sign } else { 0.0 };
+            assert!((q - want).abs() < 1e-8, "column {col}, row {i}: {q} vs {want}");
+        }
+    }
+}
