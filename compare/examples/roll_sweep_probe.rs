@@ -130,7 +130,11 @@ fn main() -> Result<()> {
         y.ki = arg("--ki", &y.ki.to_string()).parse()?;
     }
     if args.iter().any(|a| a == "--cascade") {
-        let y = m.rider.yaw_rate.take().expect("steady turn has a yaw-rate loop");
+        let y = m
+            .rider
+            .yaw_rate
+            .take()
+            .expect("steady turn has a yaw-rate loop");
         let mut c = compare::scenario::cascade::CascadeLoop::designed(y.target);
         c.roll.kp = arg("--ckp", &c.roll.kp.to_string()).parse()?;
         c.roll.ki = arg("--cki", &c.roll.ki.to_string()).parse()?;

@@ -5,7 +5,7 @@
 mod common;
 
 use compare::analysis::closed_loop::{
-    FAST_POLE_RADPS, LinearTurn, MIN_DECAY_PER_S, closed_loop_eigenvalues, linear_turn, margins,
+    LinearTurn, MIN_DECAY_PER_S, closed_loop_eigenvalues, linear_turn, margins,
 };
 use compare::analysis::roll_sweep::{SWEEP_LEANS_DEG, cascaded_turn_at};
 use compare::scenario::cascade::{
@@ -35,7 +35,14 @@ fn setup() -> (symbolic::Model, Manoeuvre, Vec<LinearTurn>) {
     let model = symbolic::Model::new(&v, o);
     let turns = SWEEP_LEANS_DEG
         .iter()
-        .map(|l| linear_turn(&model, SPEED_MPS, v.gravity * l.to_radians().tan() / SPEED_MPS).unwrap())
+        .map(|l| {
+            linear_turn(
+                &model,
+                SPEED_MPS,
+                v.gravity * l.to_radians().tan() / SPEED_MPS,
+            )
+            .unwrap()
+        })
         .collect();
     (model, m, turns)
 }
@@ -72,7 +79,10 @@ fn without_a_rider_the_loop_has_the_open_loop_eigenvalues() {
             .iter()
             .map(|c| (c.re - e.re).hypot(c.im.abs() - e.im.abs()))
             .fold(f64::INFINITY, f64::min);
-        assert!(nearest < 1e-6 * (1.0 + e.re.hypot(e.im)), "{e:?} not in {closed:?}");
+        assert!(
+            nearest < 1e-6 * (1.0 + e.re.hypot(e.im)),
+            "{e:?} not in {closed:?}"
+        );
     }
 }
 
@@ -109,7 +119,7 @@ fn the_papers_rider_is_unstable_at_30_degrees_and_above() {
 /// Reference: the design rule of docs/cascaded-rider.md: every pole at
 /// every lean of 5°–45° decays at [`MIN_DECAY_PER_S`] or faster, and among
 /// the grid's gains that do, the designed ones leave the fast poles
-/// (|λ| > [`FAST_POLE_RADPS`]: weave, wobble, the roll loop) the largest
+/// (|λ| > `closed_loop::FAST_POLE_RADPS`: weave, wobble, the roll loop) the largest
 /// decay rate at the worst lean. Bug caught: a gain constant edited without
 /// its derivation, or a design whose loop is unstable at some lean (the
 /// full machine's 45° turn would then be luck).
@@ -120,7 +130,13 @@ fn the_designed_cascade_is_stable_from_5_to_45_degrees_and_the_best_of_the_grid(
     let rider = cascaded(&m);
     let c = rider.cascade.as_ref().unwrap();
     assert_eq!(
-        (c.roll.kp, c.roll.ki, c.roll.kd, c.yaw_rate.kp, c.yaw_rate.ki),
+        (
+            c.roll.kp,
+            c.roll.ki,
+            c.roll.kd,
+            c.yaw_rate.kp,
+            c.yaw_rate.ki
+        ),
         (
             CASCADE_ROLL_KP,
             CASCADE_ROLL_KI,
@@ -155,7 +171,12 @@ fn the_designed_cascade_is_stable_from_5_to_45_degrees_and_the_best_of_the_grid(
     eprintln!("designed {designed:?}, grid best {best:?}");
     assert_eq!(
         best.1,
-        [CASCADE_ROLL_KP, CASCADE_ROLL_KD, CASCADE_YAW_RATE_KI, CASCADE_YAW_RATE_KP]
+        [
+            CASCADE_ROLL_KP,
+            CASCADE_ROLL_KD,
+            CASCADE_YAW_RATE_KI,
+            CASCADE_YAW_RATE_KP
+        ]
     );
     assert_eq!(best.0, designed.fast_re);
 }

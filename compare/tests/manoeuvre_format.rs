@@ -522,7 +522,14 @@ fn cascade_defaults_and_rules() {
     let m = parse(&with(target)).unwrap();
     let c = m.rider.cascade.unwrap();
     assert_eq!(
-        (c.roll.kp, c.roll.ki, c.roll.kd, c.yaw_rate.kp, c.yaw_rate.ki, c.sign),
+        (
+            c.roll.kp,
+            c.roll.ki,
+            c.roll.kd,
+            c.yaw_rate.kp,
+            c.yaw_rate.ki,
+            c.sign
+        ),
         (
             CASCADE_ROLL_KP,
             CASCADE_ROLL_KI,

@@ -328,9 +328,24 @@ fn walks() -> Vec<(&'static str, &'static str, &'static str, Couple)> {
             "rider.cascade.target.value",
             alone,
         ),
-        ("rider.*.{kp,ki,kd}", CASCADE, "rider.cascade.roll.kp", alone),
-        ("rider.*.{kp,ki,kd}", CASCADE, "rider.cascade.roll.ki", alone),
-        ("rider.*.{kp,ki,kd}", CASCADE, "rider.cascade.roll.kd", alone),
+        (
+            "rider.*.{kp,ki,kd}",
+            CASCADE,
+            "rider.cascade.roll.kp",
+            alone,
+        ),
+        (
+            "rider.*.{kp,ki,kd}",
+            CASCADE,
+            "rider.cascade.roll.ki",
+            alone,
+        ),
+        (
+            "rider.*.{kp,ki,kd}",
+            CASCADE,
+            "rider.cascade.roll.kd",
+            alone,
+        ),
         (
             "rider.cascade.yaw_rate.{kp,ki}",
             CASCADE,

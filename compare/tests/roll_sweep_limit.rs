@@ -128,7 +128,11 @@ fn the_cascaded_rider_holds_40_degrees_on_the_full_machine() {
     let mean_roll = roll.iter().sum::<f64>() / n;
     let spread = roll.iter().copied().fold(f64::NEG_INFINITY, f64::max)
         - roll.iter().copied().fold(f64::INFINITY, f64::min);
-    let yaw_err = last.iter().map(|s| s.observation.yaw_rate - yaw).sum::<f64>() / n;
+    let yaw_err = last
+        .iter()
+        .map(|s| s.observation.yaw_rate - yaw)
+        .sum::<f64>()
+        / n;
     let toroidal = ModelId::SymbolicToroidal
         .symbolic_options(workbench_symbolic_options())
         .unwrap();
@@ -147,5 +151,8 @@ fn the_cascaded_rider_holds_40_degrees_on_the_full_machine() {
     );
     assert!(spread < HELD_SPREAD_RAD, "spread {spread}");
     assert!((mean_roll - trim.roll).abs() < HELD_ROLL_RAD);
-    assert!(yaw_err.abs() < HELD_YAW_RATE_RADPS, "yaw-rate error {yaw_err}");
+    assert!(
+        yaw_err.abs() < HELD_YAW_RATE_RADPS,
+        "yaw-rate error {yaw_err}"
+    );
 }

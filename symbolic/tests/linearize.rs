@@ -229,7 +229,10 @@ fn input_jacobian_is_the_mass_matrix_inverse_of_the_torques_generalized_forces()
         for (i, row) in ev.mass.iter().enumerate() {
             let q: f64 = row.iter().zip(&qdd).map(|(a, x)| a * x).sum();
             let want = if i == dof { sign } else { 0.0 };
-            assert!((q - want).abs() < 1e-8, "column {col}, row {i}: {q} vs {want}");
+            assert!(
+                (q - want).abs() < 1e-8,
+                "column {col}, row {i}: {q} vs {want}"
+            );
         }
     }
 }

@@ -215,12 +215,11 @@ pub fn closed_loop_eigenvalues(
     upper += top;
     let mut lower = closed.view_mut((N_REDUCED, 0), (l.n, len));
     lower += &l.e * dt;
-    let schur = nalgebra::linalg::Schur::try_new(
-        closed,
-        f64::EPSILON,
-        linearize::SCHUR_MAX_ITERATIONS,
-    )
-    .ok_or(ClosedLoopError::EigenBudget(linearize::SCHUR_MAX_ITERATIONS))?;
+    let schur =
+        nalgebra::linalg::Schur::try_new(closed, f64::EPSILON, linearize::SCHUR_MAX_ITERATIONS)
+            .ok_or(ClosedLoopError::EigenBudget(
+                linearize::SCHUR_MAX_ITERATIONS,
+            ))?;
     let mut out: Vec<Complex<f64>> = schur
         .complex_eigenvalues()
         .iter()
@@ -293,7 +292,11 @@ impl Margins {
 }
 
 /// The [`Margins`] of `rider` over `turns` at control period `dt` [s].
-pub fn margins(turns: &[LinearTurn], rider: &RiderSpec, dt: f64) -> Result<Margins, ClosedLoopError> {
+pub fn margins(
+    turns: &[LinearTurn],
+    rider: &RiderSpec,
+    dt: f64,
+) -> Result<Margins, ClosedLoopError> {
     let mut m = Margins {
         slowest_re: f64::NEG_INFINITY,
         fast_re: f64::NEG_INFINITY,

@@ -131,8 +131,12 @@ pub fn roll_sweep(
             match member.engine(thin) {
                 Engine::Symbolic(o) => (symbolic_row(vehicle, member, o, (speed, yaw_rate)), None),
                 Engine::Multibody(c) => {
-                    let (row, run) =
-                        multibody_run(vehicle, member, &c, &cascaded_turn_at(steady_turn, yaw_rate));
+                    let (row, run) = multibody_run(
+                        vehicle,
+                        member,
+                        &c,
+                        &cascaded_turn_at(steady_turn, yaw_rate),
+                    );
                     let failed = row.status != crate::run::STATUS_OK;
                     let diagnosis = run
                         .filter(|_| failed)
@@ -147,10 +151,16 @@ pub fn roll_sweep(
             return vec![None; SWEEP_LEANS_DEG.len()];
         };
         let model = symbolic::Model::new(vehicle, o);
-        slowest_poles(&model, &m.rider, speed, &SWEEP_LEANS_DEG, m.control_period_s())
-            .into_iter()
-            .map(Result::ok)
-            .collect()
+        slowest_poles(
+            &model,
+            &m.rider,
+            speed,
+            &SWEEP_LEANS_DEG,
+            m.control_period_s(),
+        )
+        .into_iter()
+        .map(Result::ok)
+        .collect()
     };
     let paper = poles(steady_turn);
     let cascaded = poles(&cascaded_turn_at(steady_turn, 0.0));

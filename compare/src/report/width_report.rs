@@ -158,12 +158,20 @@ The full machine's turns are held by the cascaded rider \
          pole of the rider on the linearized toroidal model, `compare::analysis::closed_loop`, \
          λ = ln μ / dt at the control rate): an instability of the loop itself, in a model \
          with no grip limit, not a loss of grip:\n",
-        lost.first().map_or("at no lean of the sweep".to_string(), |l| format!("from {l}° of lean up"))
+        lost.first()
+            .map_or("at no lean of the sweep".to_string(), |l| format!(
+                "from {l}° of lean up"
+            ))
     );
-    let _ = writeln!(o, "| lean [deg] | paper's rider λ [1/s] | cascaded rider λ [1/s] |");
+    let _ = writeln!(
+        o,
+        "| lean [deg] | paper's rider λ [1/s] | cascaded rider λ [1/s] |"
+    );
     let _ = writeln!(o, "|---:|---:|---:|");
     let cell = |q: Option<crate::analysis::closed_loop::SlowestPole>| {
-        q.map_or("—".to_string(), |q| format!("{:+.4} ± {:.3}i", q.re, q.im))
+        q.map_or("—".to_string(), |q| {
+            format!("{:+.4} ± {:.3}i", q.re, q.im)
+        })
     };
     for p in points {
         let _ = writeln!(
@@ -301,10 +309,19 @@ mod tests {
         let pts = [point(15.0, -0.016), point(20.0, 0.1016), point(25.0, 0.696)];
         let mut o = String::new();
         rider_poles(&pts, &mut o);
-        assert!(o.contains("unstable closed loop from 20° of lean up"), "{o}");
-        assert!(o.contains("| 20 | +0.1016 ± 9.100i | -0.0127 ± 9.100i |"), "{o}");
+        assert!(
+            o.contains("unstable closed loop from 20° of lean up"),
+            "{o}"
+        );
+        assert!(
+            o.contains("| 20 | +0.1016 ± 9.100i | -0.0127 ± 9.100i |"),
+            "{o}"
+        );
         let mut none = String::new();
         rider_poles(&[point(15.0, -0.016)], &mut none);
-        assert!(none.contains("unstable closed loop at no lean of the sweep"), "{none}");
+        assert!(
+            none.contains("unstable closed loop at no lean of the sweep"),
+            "{none}"
+        );
     }
 }

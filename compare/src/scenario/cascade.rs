@@ -15,9 +15,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::observation::Observation;
 use crate::scenario::check::{Checker, ManoeuvreError};
+use crate::scenario::pid::{Pi, Pid};
 use crate::scenario::profile::Profile;
 use crate::scenario::ranges;
-use crate::scenario::pid::{Pi, Pid};
 
 /// Gravity of the feed-forward lean atan(V ψ̇ / g) [m/s²]: the standard
 /// value. The rider does not read the vehicle's g; a mismatch only moves
@@ -156,7 +156,10 @@ impl CascadeLoop {
         ] {
             k.within(&format!("{path}.{name}"), x, &ranges::GAIN)?;
         }
-        for (name, x) in [("yaw_rate.kp", self.yaw_rate.kp), ("yaw_rate.ki", self.yaw_rate.ki)] {
+        for (name, x) in [
+            ("yaw_rate.kp", self.yaw_rate.kp),
+            ("yaw_rate.ki", self.yaw_rate.ki),
+        ] {
             k.within(&format!("{path}.{name}"), x, &ranges::ROLL_TRIM_GAIN)?;
         }
         if self.sign != 1.0 && self.sign != -1.0 {

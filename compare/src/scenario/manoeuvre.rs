@@ -308,7 +308,11 @@ impl Manoeuvre {
             k.within("rider.roll.kd", r.kd, gain)?;
         }
         if let Some(c) = &self.rider.cascade {
-            c.check("rider.cascade", &k, self.rider.yaw_rate.is_some() || self.rider.roll.is_some())?;
+            c.check(
+                "rider.cascade",
+                &k,
+                self.rider.yaw_rate.is_some() || self.rider.roll.is_some(),
+            )?;
         }
         if let Some(t) = &self.rider.traction {
             t.check("rider.traction", &k)?;

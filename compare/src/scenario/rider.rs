@@ -1,6 +1,7 @@
 //! The paper's rider: PI controllers on speed (→ drive torque) and yaw rate
-//! (→ steering torque), after Griffin & Popov, plus an optional roll PID,
-//! all discrete-time at the control rate with forward-Euler integrals; and
+//! (→ steering torque), after Griffin & Popov, plus an optional roll PID or
+//! the cascaded yaw-rate loop ([`crate::scenario::cascade`]), all
+//! discrete-time at the control rate with forward-Euler integrals; and
 //! the rider's part of a manoeuvre file ([`RiderSpec`], `[rider.*]`), whose
 //! drive split and traction control live in [`crate::scenario::drive_control`].
 
