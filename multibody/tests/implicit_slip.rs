@@ -4,11 +4,11 @@
 //! about a second; the same eigenvalues as the sub-stepped explicit step
 //! where that one is affordable.
 
+mod common;
+
 use multibody::modes::{self, Mode};
 use multibody::{BuildError, Config, Machine};
 
-/// Largest stiffness factor B a file may give (`tires.*.bx`) [-].
-const MAX_B: f64 = vehicle::ranges::MF_STIFFNESS_FACTOR.max;
 /// Speed of the eigenvalue checks [m/s].
 const AT: f64 = 5.0;
 /// Meijaard 2007, Table 2, at 5 m/s: castor, weave (re, im), capsize [1/s].
@@ -16,25 +16,8 @@ const CASTOR_AT_5: f64 = -14.078_389_692_798_2;
 const WEAVE_AT_5: (f64, f64) = (-0.775_341_882_195_845, 4.464_867_713_788_23);
 const CAPSIZE_AT_5: f64 = -0.322_866_429_004_087;
 
-/// The benchmark bicycle on moment-free tires of slip stiffness `k` = B C D
-/// [N], within the file's ranges (B at most [`MAX_B`], the peak D raised).
-fn benchmark(k: f64) -> vehicle::Vehicle {
-    let mut v = vehicle::Vehicle::from_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../fixtures/vehicles/benchmark_bicycle.toml"
-    ))
-    .expect("benchmark vehicle");
-    for t in [&mut v.tires.rear, &mut v.tires.front] {
-        t.bx = (k / (t.cx * t.dx)).min(MAX_B);
-        t.dx = k / (t.bx * t.cx);
-        t.by = (k / (t.cy * t.dy)).min(MAX_B);
-        t.dy = k / (t.by * t.cy);
-    }
-    v
-}
-
-/// The stiffest tire of the checks [N]: a hundred times the 1e6 the file's
-/// B range reaches, 230 times the most the explicit 1 ms step takes here.
+/// The stiffest tire of the checks [N]: the symbolic benchmark's limit, 230
+/// times the most the explicit 1 ms step takes here (4.3e5 N).
 const K: f64 = 1e8;
 /// The steps of the checks [s]: the model's 1 ms and a quarter of it.
 const STEPS_S: [f64; 2] = [1e-3, 2.5e-4];
@@ -96,7 +79,7 @@ fn figures(v: &vehicle::Vehicle, config: &Config) -> [f64; 4] {
 /// unstable at this K), or a residual that is not the step's.
 #[test]
 fn the_benchmark_bicycle_at_k_1e8_converges_to_meijaard_as_the_step() {
-    let v = benchmark(K);
+    let v = common::benchmark(K);
     let [coarse, fine] = STEPS_S.map(|dt| figures(&v, &implicit(dt)));
     let reference = [CASTOR_AT_5, WEAVE_AT_5.0, WEAVE_AT_5.1, CAPSIZE_AT_5];
     let names = ["castor", "weave re", "weave im", "capsize"];
@@ -191,7 +174,7 @@ fn critical_speed(v: &vehicle::Vehicle, config: &Config, mode: Mode, bracket: (f
 /// eigenvalue crosses zero (`naming::RATE_FLOOR_PER_S`).
 #[test]
 fn the_benchmark_bicycle_at_k_1e8_has_meijaards_critical_speeds() {
-    let v = benchmark(K);
+    let v = common::benchmark(K);
     let ratio = STEPS_S[0] / STEPS_S[1];
     for (name, mode, bracket, reference) in [
         ("weave", Mode::Weave, WEAVE_BRACKET, WEAVE_SPEED),
@@ -224,7 +207,7 @@ fn the_benchmark_bicycle_at_k_1e8_has_meijaards_critical_speeds() {
 /// start instead of the end), which the benchmark alone could hide at one K.
 #[test]
 fn the_implicit_step_agrees_with_the_substepped_explicit_one() {
-    let v = benchmark(4e4);
+    let v = common::benchmark(4e4);
     let explicit = figures(
         &v,
         &Config {
@@ -250,7 +233,7 @@ fn implicit_slip_with_relaxation_is_refused_by_name() {
         relaxation: true,
         ..Config::default()
     };
-    let v = benchmark(1e4);
+    let v = common::benchmark(1e4);
     match Machine::new(&v, &config) {
         Err(BuildError::Config { field, .. }) => assert_eq!(field, "implicit_slip"),
         Err(e) => panic!("another error: {e}"),

@@ -105,27 +105,6 @@ fn a_run_past_its_work_budget_ends_over_budget() {
     }
 }
 
-/// Largest stiffness factor B a file may give (`tires.*.bx`) [-].
-const MAX_B: f64 = vehicle::ranges::MF_STIFFNESS_FACTOR.max;
-
-/// The Whipple benchmark bicycle (`fixtures/vehicles/benchmark_bicycle.toml`)
-/// on moment-free tires of slip stiffness `k` = B C D [N], within the file's
-/// ranges: B at most [`MAX_B`], the peak D raised past that.
-fn benchmark(k: f64) -> vehicle::Vehicle {
-    let mut v = vehicle::Vehicle::from_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../fixtures/vehicles/benchmark_bicycle.toml"
-    ))
-    .expect("benchmark vehicle");
-    for t in [&mut v.tires.rear, &mut v.tires.front] {
-        t.bx = (k / (t.cx * t.dx)).min(MAX_B);
-        t.dx = k / (t.bx * t.cx);
-        t.by = (k / (t.cy * t.dy)).min(MAX_B);
-        t.dy = k / (t.by * t.cy);
-    }
-    v
-}
-
 /// The number after `before` in `msg`, up to the next space.
 fn number_after(msg: &str, before: &str) -> f64 {
     msg.split(before)
@@ -155,7 +134,7 @@ fn a_stiffness_past_the_step_is_refused_with_the_stiffness_and_step_it_can_take(
         m.set_straight_running(AT);
         m.check_step_cost()
     };
-    let v = benchmark(K);
+    let v = common::benchmark(K);
     let msg = start(&v, &config).expect_err("refused").to_string();
     assert!(msg.contains("wheels.rear.spin_inertia"), "{msg}");
     let k_max = number_after(&msg, "slip stiffness of at most ");
@@ -177,11 +156,11 @@ fn a_stiffness_past_the_step_is_refused_with_the_stiffness_and_step_it_can_take(
     // The limits separate: a stiffness below the printed one starts, above
     // it is refused; likewise the step at K = 1e8.
     assert!(
-        start(&benchmark(0.95 * k_max), &config).is_ok(),
+        start(&common::benchmark(0.95 * k_max), &config).is_ok(),
         "below K max"
     );
     assert!(
-        start(&benchmark(1.05 * k_max), &config).is_err(),
+        start(&common::benchmark(1.05 * k_max), &config).is_err(),
         "above K max"
     );
     let at_dt = |dt_s: f64| Config {
