@@ -7,8 +7,10 @@
 //! font shipped by the `dejavu` crate (no system font), so the same data
 //! always give the same bytes.
 
+mod legend;
 pub mod low_grip;
 pub mod paper;
+mod ticks;
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -58,16 +60,6 @@ pub const PANEL_HEIGHT_PX: u32 = 360;
 const FIGURE_TITLE_PX: u32 = 40;
 /// Number of tick labels per axis [-].
 const TICKS: usize = 8;
-/// Tick values smaller than this fraction of the axis span print as 0
-/// (round-off of the tick steps) [-].
-const TICK_ZERO_REL: f64 = 1.0e-9;
-/// Axis spans below 10^this use scientific tick labels [-].
-const TICK_MIN_MAG: i32 = -3;
-/// Axis spans from 10^this use scientific tick labels [-].
-const TICK_MAX_MAG: i32 = 6;
-/// Significant digits of tick labels [-].
-const TICK_DIGITS: usize = 4;
-
 /// The colours of the series, by [`Series::color`] index (cycled).
 const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
@@ -312,39 +304,13 @@ fn equalize(x: (f64, f64), y: (f64, f64), w: f64, h: f64) -> ((f64, f64), (f64, 
     }
 }
 
-/// `text` without trailing zeros after a decimal point (and without the point).
-fn trim_zeros(text: &str) -> String {
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        text.to_string()
-    }
-}
-
-/// A tick label for value `v` on an axis spanning `span`: plain with as
-/// many decimals as the span needs ([`TICK_DIGITS`] significant digits of
-/// the span), scientific for very small or very large spans, `0` for
-/// round-off next to zero.
-fn tick(v: f64, span: f64) -> String {
-    let span = span.abs();
-    if !v.is_finite() || v.abs() <= TICK_ZERO_REL * span {
-        return "0".to_string();
-    }
-    let mag = if span > 0.0 {
-        span.log10().floor() as i32
-    } else {
-        v.abs().log10().floor() as i32
-    };
-    if !(TICK_MIN_MAG..TICK_MAX_MAG).contains(&mag) {
-        let s = format!("{v:.2e}");
-        return match s.split_once('e') {
-            Some((m, e)) => format!("{}e{e}", trim_zeros(m)),
-            None => s,
-        };
-    }
-    let decimals = usize::try_from((TICK_DIGITS as i32 - 2 - mag).max(0)).unwrap_or(0);
-    let s = trim_zeros(&format!("{v:.decimals$}"));
-    if s == "-0" { "0".to_string() } else { s }
+/// The plot area inside a panel `area` (less its labels, title and
+/// margins) [px].
+fn plot_px<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> (f64, f64) {
+    let (w, h) = area.dim_in_pixel();
+    let pw = w.saturating_sub(Y_LABEL_AREA_PX + 2 * PANEL_MARGIN_PX);
+    let ph = h.saturating_sub(X_LABEL_AREA_PX + PANEL_TITLE_PX + 2 * PANEL_MARGIN_PX);
+    (f64::from(pw.max(1)), f64::from(ph.max(1)))
 }
 
 /// Draw one panel into `area`.
@@ -369,19 +335,29 @@ fn draw_panel<DB: DrawingBackend>(
         .y_range
         .unwrap_or_else(|| auto_range(series.iter().flat_map(|(_, p)| p.iter().map(|q| q.1))));
     if panel.equal_aspect {
-        let (w, h) = area.dim_in_pixel();
-        let pw = f64::from(
-            w.saturating_sub(Y_LABEL_AREA_PX + 2 * PANEL_MARGIN_PX)
-                .max(1),
-        );
-        let ph = f64::from(
-            h.saturating_sub(X_LABEL_AREA_PX + PANEL_TITLE_PX + 2 * PANEL_MARGIN_PX)
-                .max(1),
-        );
+        let (pw, ph) = plot_px(area);
         (x, y) = equalize(x, y, pw, ph);
     }
-    let x_tick = move |v: &f64| tick(*v, x.1 - x.0);
-    let y_tick = move |v: &f64| tick(*v, y.1 - y.0);
+    // The legend's corner, where it hides the least of the data.
+    let legend_at = {
+        let shapes: Vec<(&[(f64, f64)], bool)> = series
+            .iter()
+            .map(|(s, p)| (p.as_slice(), s.mark == Mark::Line))
+            .collect();
+        let labels: Vec<&str> = series
+            .iter()
+            .map(|(s, _)| s.label.as_str())
+            .filter(|l| !l.is_empty())
+            .collect();
+        let size = legend::LegendBox::of(
+            &labels,
+            f64::from(LEGEND_FONT_PX),
+            f64::from(LEGEND_LINE_PX),
+        );
+        legend::corner(&shapes, x, y, plot_px(area), size)
+    };
+    let x_tick = move |v: &f64| ticks::tick(*v, x.1 - x.0);
+    let y_tick = move |v: &f64| ticks::tick(*v, y.1 - y.0);
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, (FONT_FAMILY, PANEL_TITLE_FONT_PX))
         .margin(PANEL_MARGIN_PX)
@@ -439,7 +415,7 @@ fn draw_panel<DB: DrawingBackend>(
     if labelled {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend_at)
             .label_font((FONT_FAMILY, LEGEND_FONT_PX))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.4))
@@ -563,19 +539,6 @@ pub fn render_both(fig: &Figure, dir: &Path, stem: &str) -> Result<[PathBuf; 2],
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn ticks_are_short() {
-        assert_eq!(tick(0.0, 30.0), "0");
-        assert_eq!(tick(1.5, 30.0), "1.5");
-        assert_eq!(tick(5.0, 30.0), "5");
-        assert_eq!(tick(1430.0, 100.0), "1430");
-        assert_eq!(tick(0.075, 0.1), "0.075");
-        assert_eq!(tick(-2.22e-16, 1.2), "0");
-        assert_eq!(tick(2.0e-12, 4.0e-12), "2e-12");
-        assert_eq!(tick(-1.5e-12, 4.0e-12), "-1.5e-12");
-        assert_eq!(tick(2.5e6, 1.0e7), "2.5e6");
-    }
 
     #[test]
     fn ranges_pad_and_widen() {
