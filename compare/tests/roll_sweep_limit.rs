@@ -23,6 +23,24 @@ use common::fixture;
 
 const SPEED_MPS: f64 = 15.0;
 
+/// The toroidal model of the suite.
+fn toroidal_model(v: &Vehicle) -> symbolic::Model {
+    let toroidal = ModelId::SymbolicToroidal
+        .symbolic_options(workbench_symbolic_options())
+        .unwrap();
+    symbolic::Model::new(v, toroidal)
+}
+
+/// `model`'s trim of the turn at [`SPEED_MPS`] and `yaw_rate` [rad/s].
+fn trim_at(model: &symbolic::Model, yaw_rate: f64) -> symbolic::trim::Trim {
+    let target = TrimTarget {
+        speed: SPEED_MPS,
+        yaw_rate,
+        front_split: model.vehicle().drive.front_split,
+    };
+    solve(model, &target).unwrap()
+}
+
 fn turn(vehicle: &Vehicle, lean_deg: f64) -> (Manoeuvre, f64) {
     let steady = Manoeuvre::from_file(fixture("manoeuvres/steady_turn.toml")).unwrap();
     let yaw = vehicle.gravity * lean_deg.to_radians().tan() / SPEED_MPS;
@@ -56,16 +74,8 @@ fn above_25_degrees_the_closed_loop_not_grip_loses_the_turn() {
     assert_eq!(run_machine(&m25).status, run::STATUS_OK);
 
     let (m30, yaw30) = turn(&v, 30.0);
-    let toroidal = ModelId::SymbolicToroidal
-        .symbolic_options(workbench_symbolic_options())
-        .unwrap();
-    let model = symbolic::Model::new(&v, toroidal);
-    let target = TrimTarget {
-        speed: SPEED_MPS,
-        yaw_rate: yaw30,
-        front_split: v.drive.front_split,
-    };
-    let use30 = trim_friction_use(&v, &solve(&model, &target).unwrap());
+    let model = toroidal_model(&v);
+    let use30 = trim_friction_use(&v, &trim_at(&model, yaw30));
     assert!(use30 < 0.6, "friction use {use30}");
     let r = run_machine(&m30);
     assert_ne!(r.status, run::STATUS_OK);
@@ -133,16 +143,7 @@ fn the_cascaded_rider_holds_40_degrees_on_the_full_machine() {
         .map(|s| s.observation.yaw_rate - yaw)
         .sum::<f64>()
         / n;
-    let toroidal = ModelId::SymbolicToroidal
-        .symbolic_options(workbench_symbolic_options())
-        .unwrap();
-    let model = symbolic::Model::new(&v, toroidal);
-    let target = TrimTarget {
-        speed: SPEED_MPS,
-        yaw_rate: yaw,
-        front_split: v.drive.front_split,
-    };
-    let trim = solve(&model, &target).unwrap();
+    let trim = trim_at(&toroidal_model(&v), yaw);
     eprintln!(
         "full machine, 40°, cascaded rider: roll {:.3}° (trim {:.3}°), spread {:.3}°, yaw-rate error {yaw_err:.2e} rad/s",
         mean_roll.to_degrees(),

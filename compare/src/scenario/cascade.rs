@@ -126,9 +126,7 @@ impl CascadeLoop {
             sign: DEFAULT_CASCADE_SIGN,
         }
     }
-}
 
-impl CascadeLoop {
     /// Check the fields under `path` (e.g. `rider.cascade`); `other_steer`
     /// says whether the rider also has a yaw-rate or roll loop, which the
     /// cascade refuses: two loops would both command the steering torque

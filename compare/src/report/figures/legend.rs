@@ -112,6 +112,11 @@ mod tests {
         height_px: 60.0,
     };
 
+    /// The corner for `series` on a 600 × 300 px plot of 0..10 × 0..10.
+    fn on_plot(series: &[(&[(f64, f64)], bool)]) -> SeriesLabelPosition {
+        corner(series, (0.0, 10.0), (0.0, 10.0), (600.0, 300.0), LEGEND)
+    }
+
     /// Reference: the geometry of a rising line, which runs from the lower
     /// left to the upper right and leaves the other two corners empty.
     /// Bug caught: the legend drawn over the data (the roll sweep's upper
@@ -119,13 +124,7 @@ mod tests {
     #[test]
     fn a_rising_line_puts_the_legend_in_an_empty_corner() {
         let line = [(0.0, 0.0), (10.0, 10.0)];
-        let c = corner(
-            &[(&line, true)],
-            (0.0, 10.0),
-            (0.0, 10.0),
-            (600.0, 300.0),
-            LEGEND,
-        );
+        let c = on_plot(&[(&line, true)]);
         assert!(
             matches!(
                 c,
@@ -135,15 +134,9 @@ mod tests {
         );
         // A falling line the other way round; an empty plot keeps the default.
         let line = [(0.0, 10.0), (10.0, 0.0)];
-        let c = corner(
-            &[(&line, true)],
-            (0.0, 10.0),
-            (0.0, 10.0),
-            (600.0, 300.0),
-            LEGEND,
-        );
+        let c = on_plot(&[(&line, true)]);
         assert!(matches!(c, SeriesLabelPosition::UpperRight), "{c:?}");
-        let c = corner(&[], (0.0, 1.0), (0.0, 1.0), (600.0, 300.0), LEGEND);
+        let c = on_plot(&[]);
         assert!(matches!(c, SeriesLabelPosition::UpperRight), "{c:?}");
     }
 
@@ -154,13 +147,7 @@ mod tests {
     fn a_segment_between_two_points_counts_where_it_passes() {
         let line = [(0.0, 9.5), (10.0, 9.5)];
         let marks = [(0.0, 0.0), (10.0, 0.0), (0.0, 10.0)];
-        let c = corner(
-            &[(&line, true), (&marks, false)],
-            (0.0, 10.0),
-            (0.0, 10.0),
-            (600.0, 300.0),
-            LEGEND,
-        );
+        let c = on_plot(&[(&line, true), (&marks, false)]);
         assert!(
             matches!(
                 c,
